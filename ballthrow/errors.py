@@ -1,0 +1,29 @@
+"""Exceptions. Every user-facing problem is a :class:`BallthrowError`; the CLI prints its
+one-line message and exits with status 2."""
+
+from __future__ import annotations
+
+from collections.abc import Iterable
+
+
+class BallthrowError(Exception):
+    """Base class of every error ballthrow reports to a user."""
+
+
+class InputError(BallthrowError, ValueError):
+    """A pitch file, preset, option or value is not acceptable."""
+
+
+class UnknownNameError(InputError, KeyError):
+    """A name (key, preset, scene, camera, integrator, ...) that does not exist."""
+
+    def __init__(self, what: str, name: object, valid: Iterable[str]):
+        self.what, self.name, self.valid = what, name, sorted(valid)
+        super().__init__(f"unknown {what} {name!r}; valid: {', '.join(self.valid)}")
+
+    def __str__(self) -> str:  # KeyError would otherwise quote the message
+        return str(self.args[0])
+
+
+class RenderError(BallthrowError, RuntimeError):
+    """Offscreen rendering could not be set up."""

@@ -1,0 +1,82 @@
+"""The force laws, as pure functions of velocity and spin.
+
+Every law has two faces that must agree (a test checks it):
+- ``force(v, w)``: numpy, on one ball (shape (3,)) or many (shape (..., 3)); used by the
+  ensemble engine and the tests;
+- ``scalar_force(vx, vy, vz, wx, wy, wz)``: plain floats, the fast path the MuJoCo passive
+  callback runs four times per RK4 step.
+Spin decay is a torque ``-spin_decay_rate * I * omega``-style linear law, returned as the
+coefficient ``torque_coefficient`` (torque = -c omega, in any frame: it is isotropic).
+
+Gravity is not here: MuJoCo applies it. The random force is not here either: it is drawn once
+per step by the caller (see :func:`noise_force_std`)."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Protocol
+
+import numpy as np
+
+from .errors import UnknownNameError
+from .pitch import Pitch
+
+
+class ForceLaw(Protocol):
+    torque_coefficient: float
+
+    def force(self, v: np.ndarray, w: np.ndarray) -> np.ndarray: ...
+
+    def scalar_force(
+        self, vx: float, vy: float, vz: float, wx: float, wy: float, wz: float
+    ) -> tuple[float, float, float]: ...
+
+
+@dataclass(frozen=True)
+class PaperLaw:
+    """The paper's eqs. (2), (3): F = -rho v - mu v x omega, torque = -nu omega."""
+
+    drag: float  # rho [kg/s]
+    magnus: float  # mu [kg/rad]
+    spin_damping: float  # nu [kg m^2/s]
+
+    @property
+    def torque_coefficient(self) -> float:
+        return self.spin_damping
+
+    def force(self, v: np.ndarray, w: np.ndarray) -> np.ndarray:
+        v = np.asarray(v, dtype=float)
+        return -self.drag * v - self.magnus * np.cross(v, np.asarray(w, dtype=float))
+
+    def scalar_force(
+        self, vx: float, vy: float, vz: float, wx: float, wy: float, wz: float
+    ) -> tuple[float, float, float]:
+        rho, mu = self.drag, self.magnus
+        return (
+            -rho * vx - mu * (vy * wz - vz * wy),
+            -rho * vy - mu * (vz * wx - vx * wz),
+            -rho * vz - mu * (vx * wy - vy * wx),
+        )
+
+
+def law_for(pitch: Pitch) -> ForceLaw:
+    """The force law a pitch asks for."""
+    m = pitch.model
+    if m.name == "paper":
+        return PaperLaw(m.drag, m.magnus, m.spin_damping)
+    raise UnknownNameError("force model", m.name, ["paper"])
+
+
+def noise_force_std(gamma: float, timestep: float, scaling: str) -> float:
+    """Standard deviation of the random force held constant over one step of length h.
+
+    The paper's eq. (5) has the force gamma W with W white noise. Over a step the velocity
+    kick is gamma/m dB. ``wiener``: dB ~ N(0, h), so the held force is gamma N(0,1)/sqrt(h)
+    and statistics do not depend on h. ``paper``: its eq. (12), dB = h N(0,1), i.e. a held
+    force gamma N(0,1), whose effect vanishes as h -> 0."""
+    if scaling == "wiener":
+        return gamma / math.sqrt(timestep)
+    if scaling == "paper":
+        return gamma
+    raise UnknownNameError("noise scaling", scaling, ["paper", "wiener"])

@@ -1,0 +1,265 @@
+"""The pitch: a TOML file (or a built-in preset) turned into validated SI values.
+
+The schema lives in the dataclasses below: each field's metadata names its SI unit, its
+check and its meaning, so the parser, the error messages and ``ballthrow presets --schema``
+all read one definition. Every quantity is a plain number (SI) or a string with units."""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+import tomllib
+from dataclasses import dataclass, field
+from importlib import resources
+from pathlib import Path
+from typing import Any
+
+from .errors import InputError, UnknownNameError
+from .units import to_si, vector_to_si
+
+MAX_DURATION = 600.0  # s: longer runs are almost surely a typo
+MAX_STEPS = 10_000_000
+MIN_TIMESTEP, MAX_TIMESTEP = 1e-6, 1.0  # s
+
+SCENES = ("field", "free")
+INTEGRATORS = ("RK4", "Euler", "implicit", "implicitfast")
+MODELS = ("paper",)
+NOISE_SCALINGS = ("wiener", "paper")
+
+
+def _q(default: Any, unit: str, doc: str, check: str | None = None, kind: str = "scalar") -> Any:
+    """A quantity field: ``kind`` is scalar or vector; ``check`` positive or nonnegative."""
+    return field(default=default, metadata={"unit": unit, "doc": doc, "check": check, "kind": kind})
+
+
+def _choice(default: str, choices: tuple[str, ...], doc: str) -> Any:
+    return field(default=default, metadata={"kind": "choice", "choices": choices, "doc": doc})
+
+
+@dataclass(frozen=True)
+class Ball:
+    mass: float = _q(0.145, "kg", "ball mass", "positive")
+    radius: float = _q(0.0369, "m", "ball radius", "positive")
+    inertia: float | None = _q(None, "kg*m^2", "moment of inertia I (default 2/5 m r^2)", "positive")
+
+    @property
+    def moment_of_inertia(self) -> float:
+        return self.inertia if self.inertia is not None else 0.4 * self.mass * self.radius**2
+
+    @property
+    def area(self) -> float:
+        return math.pi * self.radius**2
+
+
+@dataclass(frozen=True)
+class Release:
+    position: tuple[float, float, float] = _q((0.0, 16.4592, 1.8288), "m", "ball centre at release", kind="vector")
+    velocity: tuple[float, float, float] = _q((0.0, -42.4688, -0.8941), "m/s", "velocity at release", kind="vector")
+    spin: tuple[float, float, float] = _q(
+        (-240.855, 0.0, 0.0), "rad/s", "world-frame angular velocity at release", kind="vector"
+    )
+
+
+@dataclass(frozen=True)
+class Model:
+    name: str = _choice("paper", MODELS, "force model")
+    gravity: float = _q(9.81, "m/s^2", "gravitational acceleration g", "nonnegative")
+    drag: float = _q(0.0, "kg/s", "linear drag coefficient rho", "nonnegative")
+    magnus: float = _q(0.0, "kg/rad", "spin lift coefficient mu (force -mu v x omega)")
+    spin_damping: float = _q(0.0, "kg*m^2/s", "spin damping nu (torque -nu omega)", "nonnegative")
+    noise: float = _q(0.0, "N", "random force scale gamma", "nonnegative")
+    noise_scaling: str = _choice("wiener", NOISE_SCALINGS, "wiener: dB ~ sqrt(h) N(0,1); paper: dB = h N(0,1)")
+
+
+@dataclass(frozen=True)
+class Zone:
+    bottom: float = _q(0.4572, "m", "strike zone bottom above the ground", "nonnegative")
+    top: float = _q(1.0668, "m", "strike zone top above the ground", "positive")
+
+
+@dataclass(frozen=True)
+class Sim:
+    duration: float = _q(1.0, "s", "longest simulated time", "positive")
+    timestep: float = _q(0.001, "s", "integration step h", "positive")
+    integrator: str = _choice("RK4", INTEGRATORS, "MuJoCo integrator")
+    seed: int = field(default=0, metadata={"kind": "int", "doc": "seed of all randomness"})
+
+    @property
+    def steps(self) -> int:
+        return max(1, round(self.duration / self.timestep))
+
+
+SECTIONS: dict[str, type] = {"ball": Ball, "release": Release, "model": Model, "zone": Zone, "sim": Sim}
+TOP_LEVEL = ("scene", "name", "description")
+
+
+@dataclass(frozen=True)
+class Pitch:
+    scene: str = "field"
+    name: str = "pitch"
+    description: str = ""
+    ball: Ball = field(default_factory=Ball)
+    release: Release = field(default_factory=Release)
+    model: Model = field(default_factory=Model)
+    zone: Zone = field(default_factory=Zone)
+    sim: Sim = field(default_factory=Sim)
+
+    def replace(self, **sections: Any) -> Pitch:
+        return dataclasses.replace(self, **sections)
+
+
+# ---------------------------------------------------------------------------------------------
+# Parsing and validation
+
+
+def _parse_field(f: dataclasses.Field, value: Any, key: str) -> Any:
+    meta = f.metadata
+    kind = meta["kind"]
+    if kind == "choice":
+        choices = meta["choices"]
+        if value not in choices:
+            raise UnknownNameError(f"value for {key}", value, choices)
+        return value
+    if kind == "int":
+        if isinstance(value, bool) or not isinstance(value, int) or value < 0:
+            raise InputError(f"{key}: expected a non-negative integer, got {value!r}")
+        return value
+    if kind == "vector":
+        return vector_to_si(value, meta["unit"], key)
+    x = to_si(value, meta["unit"], key)
+    check = meta.get("check")
+    if check == "positive" and not x > 0:
+        raise InputError(f"{key}: must be positive, got {value!r}")
+    if check == "nonnegative" and x < 0:
+        raise InputError(f"{key}: must be zero or positive, got {value!r}")
+    return x
+
+
+def _parse_section(cls: type, raw: Any, section: str) -> Any:
+    if not isinstance(raw, dict):
+        raise InputError(f"[{section}] must be a table of keys, got {raw!r}")
+    fields = {f.name: f for f in dataclasses.fields(cls)}
+    for key in raw:
+        if key not in fields:
+            raise UnknownNameError(f"key in [{section}]", key, fields)
+    return cls(**{k: _parse_field(fields[k], v, f"{section}.{k}") for k, v in raw.items()})
+
+
+def _validate(p: Pitch) -> Pitch:
+    if p.scene not in SCENES:
+        raise UnknownNameError("scene", p.scene, SCENES)
+    s = p.sim
+    if not MIN_TIMESTEP <= s.timestep <= MAX_TIMESTEP:
+        raise InputError(f"sim.timestep: {s.timestep} s is outside {MIN_TIMESTEP:g} s .. {MAX_TIMESTEP:g} s")
+    if s.duration > MAX_DURATION:
+        raise InputError(f"sim.duration: {s.duration} s is over the limit of {MAX_DURATION:g} s")
+    if s.duration / s.timestep > MAX_STEPS:
+        raise InputError(f"sim.duration / sim.timestep: {s.duration / s.timestep:.0f} steps is over {MAX_STEPS}")
+    if p.zone.top <= p.zone.bottom:
+        raise InputError(f"zone.top ({p.zone.top} m) must be above zone.bottom ({p.zone.bottom} m)")
+    return p
+
+
+def from_dict(raw: dict[str, Any], name: str = "pitch") -> Pitch:
+    """Build a validated :class:`Pitch` from a TOML-like dictionary."""
+    for key in raw:
+        if key not in SECTIONS and key not in TOP_LEVEL:
+            raise UnknownNameError("top-level key", key, [*TOP_LEVEL, *SECTIONS])
+    for key in TOP_LEVEL:
+        if key in raw and not isinstance(raw[key], str):
+            raise InputError(f"{key}: expected a string, got {raw[key]!r}")
+    sections = {s: _parse_section(cls, raw.get(s, {}), s) for s, cls in SECTIONS.items()}
+    return _validate(
+        Pitch(
+            scene=raw.get("scene", "field"),
+            name=raw.get("name", name),
+            description=raw.get("description", ""),
+            **sections,
+        )
+    )
+
+
+# ---------------------------------------------------------------------------------------------
+# Files, presets and overrides
+
+PRESET_PACKAGE = "ballthrow.presets"
+DEFAULT_PRESET = "fastball"
+
+
+def preset_names() -> list[str]:
+    return sorted(p.name[:-5] for p in resources.files(PRESET_PACKAGE).iterdir() if p.name.endswith(".toml"))
+
+
+def _read_toml(text: str, source: str) -> dict[str, Any]:
+    try:
+        return tomllib.loads(text)
+    except tomllib.TOMLDecodeError as e:
+        raise InputError(f"{source}: not valid TOML ({e})") from None
+
+
+def read_raw(path_or_preset: str | Path) -> tuple[dict[str, Any], str]:
+    """The raw dictionary of a pitch file or preset, and its name."""
+    path = Path(path_or_preset)
+    if path.suffix == ".toml" or path.exists():
+        try:
+            text = path.read_text(encoding="utf-8")
+        except (OSError, UnicodeDecodeError) as e:
+            raise InputError(f"pitch file {str(path)!r}: cannot read it ({e.__class__.__name__}: {e})") from None
+        return _read_toml(text, str(path)), path.stem
+    name = str(path_or_preset)
+    if name not in preset_names():
+        raise UnknownNameError("preset (or no such pitch file)", name, preset_names())
+    text = resources.files(PRESET_PACKAGE).joinpath(f"{name}.toml").read_text(encoding="utf-8")
+    return _read_toml(text, f"preset {name}"), name
+
+
+def parse_override(text: str) -> tuple[list[str], Any]:
+    """``section.key=value``: the value is read as TOML if it is valid TOML, else as a string."""
+    if "=" not in text:
+        raise InputError(f"--set {text!r}: expected KEY=VALUE, e.g. release.spin='[0, 20, 100] rad/s'")
+    key, _, value = text.partition("=")
+    path = [k.strip() for k in key.strip().split(".")]
+    try:
+        parsed: Any = tomllib.loads(f"v = {value}")["v"]
+    except tomllib.TOMLDecodeError:
+        parsed = value.strip()
+    return path, parsed
+
+
+def apply_overrides(raw: dict[str, Any], overrides: list[str]) -> dict[str, Any]:
+    raw = {k: (dict(v) if isinstance(v, dict) else v) for k, v in raw.items()}
+    for text in overrides:
+        path, value = parse_override(text)
+        if len(path) == 1:
+            raw[path[0]] = value
+        elif len(path) == 2:
+            section = raw.setdefault(path[0], {})
+            if not isinstance(section, dict):
+                raise InputError(f"--set {text!r}: {path[0]} is not a section")
+            section[path[1]] = value
+        else:
+            raise InputError(f"--set {text!r}: keys are 'section.key' or a top-level key")
+    return raw
+
+
+def load_pitch(path_or_preset: str | Path | None = None, overrides: list[str] | None = None) -> Pitch:
+    """Load a pitch file or a built-in preset (the default pitch when None), then apply
+    ``--set``-style overrides such as ``"model.drag=0.1"``."""
+    raw, name = read_raw(DEFAULT_PRESET if path_or_preset is None else path_or_preset)
+    return from_dict(apply_overrides(raw, overrides or []), name=name)
+
+
+def schema() -> dict[str, dict[str, dict[str, Any]]]:
+    """Every section's keys with unit, default and meaning (for docs and ``presets --schema``)."""
+    out: dict[str, dict[str, dict[str, Any]]] = {}
+    for s, cls in SECTIONS.items():
+        out[s] = {
+            f.name: {
+                "unit": f.metadata.get("unit", ""),
+                "default": f.default,
+                "doc": f.metadata["doc"],
+                **({"choices": list(f.metadata["choices"])} if "choices" in f.metadata else {}),
+            }
+            for f in dataclasses.fields(cls)
+        }
+    return out

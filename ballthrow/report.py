@@ -1,0 +1,43 @@
+"""Human and machine summaries of a trajectory, in the units people read."""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+
+from .trajectory import Trajectory
+
+MPS_TO_MPH = 1 / 0.44704
+MPS_TO_KMH = 3.6
+RADS_TO_RPM = 60 / (2 * np.pi)
+M_TO_FT = 1 / 0.3048
+M_TO_IN = 1 / 0.0254
+
+
+def summary(traj: Trajectory) -> dict[str, Any]:
+    """The JSON summary: ``final``, ``events`` and what later stages add (plate, call, ...)."""
+    return traj.summary()
+
+
+def _speed(v: np.ndarray) -> str:
+    s = float(np.linalg.norm(v))
+    return f"{s:.2f} m/s ({s * MPS_TO_MPH:.1f} mph, {s * MPS_TO_KMH:.1f} km/h)"
+
+
+def _vec(x: np.ndarray, unit: str) -> str:
+    return "(" + ", ".join(f"{c:+.3f}" for c in x) + f") {unit}"
+
+
+def text(traj: Trajectory) -> str:
+    p = traj.pitch
+    lines = [
+        f"pitch      {p.name}  (scene {p.scene}, model {p.model.name}, {p.sim.integrator}, h = {p.sim.timestep * 1e3:g} ms)",
+        f"release    at {_vec(traj.position[0], 'm')}, {_speed(traj.velocity[0])}, "
+        f"spin {np.linalg.norm(traj.spin[0]) * RADS_TO_RPM:.0f} rpm",
+        f"final      t = {traj.t[-1]:.3f} s at {_vec(traj.position[-1], 'm')}, {_speed(traj.velocity[-1])}, "
+        f"spin {np.linalg.norm(traj.spin[-1]) * RADS_TO_RPM:.0f} rpm",
+    ]
+    for e in traj.events:
+        lines.append(f"event      {e.kind:<13} t = {e.t:.4f} s at {_vec(np.array(e.position), 'm')}")
+    return "\n".join(lines)

@@ -1,0 +1,74 @@
+<!-- The baseball field in Statcast's frame: origin at the back tip of home plate on the ground,
+     +y toward the pitcher, +z up, +x to the catcher's right. Real dimensions (metres):
+     home plate 17 in front edge, 8.5 in sides, 12 in edges to the back tip;
+     mound 18 ft across centred 59 ft from the plate's back tip, 10 in high;
+     rubber 24 x 6 in, front edge 60 ft 6 in from the back tip. -->
+<mujoco model="field">
+  <compiler angle="degree" autolimits="true"/>
+  <option timestep="0.001" integrator="RK4" gravity="0 0 -9.81"/>
+  <visual>
+    <global offwidth="1920" offheight="1080" azimuth="90" elevation="-15"/>
+    <quality shadowsize="4096"/>
+    <headlight ambient="0.25 0.25 0.25" diffuse="0.4 0.4 0.4" specular="0.1 0.1 0.1"/>
+    <map znear="0.01" zfar="200"/>
+  </visual>
+
+  <asset>
+    <include file="ball_assets.xml"/>
+    <texture name="grass" type="2d" builtin="checker" rgb1="0.20 0.45 0.18" rgb2="0.22 0.50 0.20"
+             width="512" height="512" mark="none"/>
+    <material name="grass" texture="grass" texrepeat="40 40" reflectance="0"/>
+    <material name="dirt" rgba="0.62 0.45 0.30 1"/>
+    <material name="white" rgba="0.97 0.97 0.97 1"/>
+    <material name="zone" rgba="0.95 0.85 0.15 0.18"/>
+    <!-- Home plate: the pentagon, 6 mm thick. -->
+    <mesh name="home_plate" vertex="-0.21590 0.43180 0  0.21590 0.43180 0  0.21590 0.21590 0  0 0 0  -0.21590 0.21590 0
+                                     -0.21590 0.43180 0.006  0.21590 0.43180 0.006  0.21590 0.21590 0.006  0 0 0.006  -0.21590 0.21590 0.006"/>
+    <!-- The strike zone: the plate's pentagon extruded over unit height; ballthrow scales z to top - bottom
+         and places the geom at the zone's bottom. -->
+    <mesh name="strike_zone" vertex="-0.21590 0.43180 0  0.21590 0.43180 0  0.21590 0.21590 0  0 0 0  -0.21590 0.21590 0
+                                      -0.21590 0.43180 1  0.21590 0.43180 1  0.21590 0.21590 1  0 0 1  -0.21590 0.21590 1"/>
+    <!-- The mound: a frustum 18 ft across at the base, 5 ft across on top, 10 in high (local frame at its centre). -->
+    <mesh name="mound" vertex="
+      2.7432 0 0  2.6497 0.71 0  2.3757 1.3716 0  1.9397 1.9397 0  1.3716 2.3757 0  0.71 2.6497 0
+      0 2.7432 0  -0.71 2.6497 0  -1.3716 2.3757 0  -1.9397 1.9397 0  -2.3757 1.3716 0  -2.6497 0.71 0
+      -2.7432 0 0  -2.6497 -0.71 0  -2.3757 -1.3716 0  -1.9397 -1.9397 0  -1.3716 -2.3757 0  -0.71 -2.6497 0
+      0 -2.7432 0  0.71 -2.6497 0  1.3716 -2.3757 0  1.9397 -1.9397 0  2.3757 -1.3716 0  2.6497 -0.71 0
+      0.762 0 0.254  0.736 0.1972 0.254  0.6599 0.381 0.254  0.5388 0.5388 0.254  0.381 0.6599 0.254  0.1972 0.736 0.254
+      0 0.762 0.254  -0.1972 0.736 0.254  -0.381 0.6599 0.254  -0.5388 0.5388 0.254  -0.6599 0.381 0.254  -0.736 0.1972 0.254
+      -0.762 0 0.254  -0.736 -0.1972 0.254  -0.6599 -0.381 0.254  -0.5388 -0.5388 0.254  -0.381 -0.6599 0.254  -0.1972 -0.736 0.254
+      0 -0.762 0.254  0.1972 -0.736 0.254  0.381 -0.6599 0.254  0.5388 -0.5388 0.254  0.6599 -0.381 0.254  0.736 -0.1972 0.254"/>
+  </asset>
+
+  <worldbody>
+    <light name="sun" directional="true" pos="0 0 30" dir="-0.3 0.4 -1" castshadow="true" diffuse="0.8 0.8 0.8"/>
+    <geom name="ground" type="plane" size="60 60 0.1" pos="0 20 0" material="grass" contype="1" conaffinity="1"/>
+    <!-- Visual dirt circle around home plate (13 ft radius), no collision. -->
+    <geom name="home_dirt" type="cylinder" size="3.96 0.001" pos="0 0.2 0.0005" material="dirt" contype="0" conaffinity="0"/>
+    <geom name="home_plate" type="mesh" mesh="home_plate" material="white" contype="0" conaffinity="0"/>
+    <geom name="mound" type="mesh" mesh="mound" pos="0 17.9832 0" material="dirt" contype="1" conaffinity="1"/>
+    <!-- Rubber: 24 x 6 in, front edge at 60 ft 6 in (18.4404 m), top flush with the 10 in mound top. -->
+    <geom name="rubber" type="box" size="0.3048 0.0762 0.003" pos="0 18.5166 0.251" material="white"
+          contype="0" conaffinity="0"/>
+    <!-- The collision-inert strike zone; see the <contact> pair below. -->
+    <geom name="strike_zone" type="mesh" mesh="strike_zone" pos="0 0 0.4572" material="zone"
+          contype="0" conaffinity="0" group="2"/>
+
+    <include file="ball.xml"/>
+
+    <camera name="catcher" pos="0 -3.0 1.05" xyaxes="1 0 0 0 0.03 1" fovy="24"/>
+    <camera name="side" pos="11.0 9.2 1.4" xyaxes="0 1 0 0 0 1" fovy="75"/>
+    <camera name="pitcher" pos="0 21.5 2.4" xyaxes="-1 0 0 0 0.07 1" fovy="16"/>
+    <camera name="overhead" pos="0 9.2 30" xyaxes="0 1 0 -1 0 0" fovy="40"/>
+  </worldbody>
+
+  <contact>
+    <!-- Detected when the ball overlaps the zone (dist < margin + gap = 0), but force only at dist < margin = -1 m,
+         a penetration the 3.7 cm ball can never reach: a sensor-only trigger that never pushes the ball. -->
+    <pair name="ball_zone" geom1="ball" geom2="strike_zone" margin="-1" gap="1"/>
+  </contact>
+
+  <sensor>
+    <contact name="zone_contact" geom1="ball" geom2="strike_zone" data="found dist" num="1"/>
+  </sensor>
+</mujoco>
