@@ -67,6 +67,19 @@ def cmd_simulate(args: argparse.Namespace) -> int:
     return 0
 
 
+def _setup_demo(p: argparse.ArgumentParser) -> None:
+    add_pitch_args(p)
+
+
+@command("demo", _setup_demo)
+def cmd_demo(args: argparse.Namespace) -> int:
+    """Simulate the default pitch (or the one given) and print its summary."""
+    from .simulate import simulate
+
+    print(report.text(simulate(pitch_from(args))))
+    return 0
+
+
 def _setup_presets(p: argparse.ArgumentParser) -> None:
     p.add_argument("--schema", action="store_true", help="list every pitch-file key with its unit and default")
     p.add_argument("--show", metavar="NAME", help="print one preset's TOML")

@@ -19,15 +19,21 @@ def rng_for(seed: int | np.random.SeedSequence) -> np.random.Generator:
     return np.random.default_rng(ss)
 
 
-def set_release(model: mujoco.MjModel, data: mujoco.MjData, ids: Ids, pitch: Pitch) -> None:
-    """Put the ball at its release state. The orientation starts at identity, so the
-    body-frame spin MuJoCo stores equals the world-frame spin given."""
+def set_release(
+    model: mujoco.MjModel, data: mujoco.MjData, ids: Ids, pitch: Pitch, orientation: np.ndarray | None = None
+) -> None:
+    """Put the ball at its release state. ``orientation`` (w, x, y, z; default identity) is
+    the ball's initial attitude; MuJoCo stores the spin in the body frame, R^T omega."""
     mujoco.mj_resetData(model, data)
     r = pitch.release
+    quat = np.array([1.0, 0.0, 0.0, 0.0] if orientation is None else orientation, dtype=float)
+    quat /= np.linalg.norm(quat)
+    rot = np.empty(9)
+    mujoco.mju_quat2Mat(rot, quat)
     data.qpos[ids.qpos : ids.qpos + 3] = r.position
-    data.qpos[ids.qpos + 3 : ids.qpos + 7] = (1.0, 0.0, 0.0, 0.0)
+    data.qpos[ids.qpos + 3 : ids.qpos + 7] = quat
     data.qvel[ids.dof : ids.dof + 3] = r.velocity
-    data.qvel[ids.dof + 3 : ids.dof + 6] = r.spin
+    data.qvel[ids.dof + 3 : ids.dof + 6] = rot.reshape(3, 3).T @ np.asarray(r.spin)
 
 
 def world_spin(quaternion: np.ndarray, body_spin: np.ndarray) -> np.ndarray:
@@ -44,6 +50,7 @@ def simulate(
     *,
     rng: np.random.Generator | None = None,
     stop_at_events: bool = True,
+    orientation: np.ndarray | None = None,
 ) -> Trajectory:
     """Simulate ``pitch``. Randomness comes from ``rng`` if given, else from ``seed``
     (default: the pitch's ``sim.seed``). In the field scene the run stops when the ball
@@ -77,7 +84,7 @@ def simulate(
         if sensor >= 0:
             zone_hit[k] = data.sensordata[sensor] > 0
 
-    set_release(model, data, ids, pitch)
+    set_release(model, data, ids, pitch, orientation)
     with PassiveForces(data, ids, law) as cb:
         mujoco.mj_forward(model, data)
         record(0)

@@ -1,0 +1,22 @@
+import os
+
+os.environ.setdefault("MUJOCO_GL", "egl")
+
+import dataclasses  # noqa: E402
+
+import pytest  # noqa: E402
+
+from ballthrow.pitch import Pitch  # noqa: E402
+
+
+def make_pitch(scene: str = "free", **sections: dict) -> Pitch:
+    """A pitch with no forces but gravity, some sections' fields replaced (SI values)."""
+    base = Pitch(scene=scene, name="test")
+    for name, fields in sections.items():
+        base = dataclasses.replace(base, **{name: dataclasses.replace(getattr(base, name), **fields)})
+    return base
+
+
+@pytest.fixture
+def pitch_factory():
+    return make_pitch
