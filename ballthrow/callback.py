@@ -21,9 +21,10 @@ class PassiveForces:
     def __init__(self, data: mujoco.MjData, ids: Ids, law: ForceLaw):
         a = ids.dof
         self._data = data
-        self._qvel = data.qvel[a : a + 6]
-        self._qfrc = data.qfrc_passive[a : a + 6]
-        self._xmat = data.xmat[ids.ball_body]
+        # memoryviews of MjData's own buffers: item access on them is ~10x cheaper than numpy's
+        self._qvel = memoryview(data.qvel[a : a + 6])
+        self._qfrc = memoryview(data.qfrc_passive[a : a + 6])
+        self._xmat = memoryview(data.xmat[ids.ball_body])
         self._force = law.scalar_force
         self._c = law.torque_coefficient
         self.noise = (0.0, 0.0, 0.0)
@@ -42,7 +43,12 @@ class PassiveForces:
         nx, ny, nz = self.noise
         c = self._c
         q = self._qfrc
-        q += (fx + nx, fy + ny, fz + nz, -c * bx, -c * by, -c * bz)  # torque -c w, body frame
+        q[0] += fx + nx
+        q[1] += fy + ny
+        q[2] += fz + nz
+        q[3] -= c * bx  # torque -c omega: isotropic, so the same law in the body frame
+        q[4] -= c * by
+        q[5] -= c * bz
 
     def __enter__(self) -> PassiveForces:
         self._previous = mujoco.get_mjcb_passive()

@@ -8,7 +8,7 @@ import sys
 from collections.abc import Callable, Sequence
 
 from . import report
-from .errors import BallthrowError
+from .errors import BallthrowError, InputError
 from .pitch import load_pitch, preset_names, read_raw, schema
 
 EXIT_USAGE = 2
@@ -77,6 +77,36 @@ def cmd_demo(args: argparse.Namespace) -> int:
     from .simulate import simulate
 
     print(report.text(simulate(pitch_from(args))))
+    return 0
+
+
+def _setup_statcast(p: argparse.ArgumentParser) -> None:
+    p.add_argument("csv", help="a Statcast CSV as pybaseball / Baseball Savant write it")
+    p.add_argument("--out", metavar="CALLS.csv", help="write one row per input pitch with our plate location and call")
+    p.add_argument("--workers", type=int, default=None, help="processes to use (default: all cores)")
+    p.add_argument("--render", type=int, default=0, metavar="N", help="also render the first N replayed pitches to MP4")
+    p.add_argument("--render-dir", default="renders/statcast", help="where --render writes (default renders/statcast)")
+
+
+@command("statcast", _setup_statcast)
+def cmd_statcast(args: argparse.Namespace) -> int:
+    """Replay real Statcast pitches through the field scene and the contact-sensor umpire."""
+    import time
+
+    from . import statcast
+
+    if args.workers is not None and args.workers < 1:
+        raise InputError(f"--workers: must be at least 1, got {args.workers}")
+    if args.render < 0:
+        raise InputError(f"--render: must be 0 or more, got {args.render}")
+    t0 = time.perf_counter()
+    summary, _ = statcast.run(args.csv, args.out, args.workers)
+    print(summary.text(time.perf_counter() - t0))
+    if args.out:
+        print(f"wrote {args.out}")
+    if args.render:
+        for path in statcast.render_first(args.csv, args.render, args.render_dir):
+            print(f"wrote {path}")
     return 0
 
 

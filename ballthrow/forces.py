@@ -20,7 +20,7 @@ from typing import Protocol
 import numpy as np
 
 from .errors import UnknownNameError
-from .pitch import Pitch
+from .pitch import MODELS, Pitch
 
 
 class ForceLaw(Protocol):
@@ -60,12 +60,37 @@ class PaperLaw:
         )
 
 
+@dataclass(frozen=True)
+class ConstantAccelerationLaw:
+    """Statcast's 9-parameter fit: the total acceleration is a constant ``a``. MuJoCo already
+    applies gravity, so the force is m (a - g_vec); spin is left alone."""
+
+    mass: float
+    acceleration: tuple[float, float, float]
+    gravity: float
+    torque_coefficient: float = 0.0
+
+    def _f(self) -> tuple[float, float, float]:
+        ax, ay, az = self.acceleration
+        return (self.mass * ax, self.mass * ay, self.mass * (az + self.gravity))
+
+    def force(self, v: np.ndarray, w: np.ndarray) -> np.ndarray:
+        return np.broadcast_to(np.array(self._f()), np.shape(v)).copy()
+
+    def scalar_force(
+        self, vx: float, vy: float, vz: float, wx: float, wy: float, wz: float
+    ) -> tuple[float, float, float]:
+        return self._f()
+
+
 def law_for(pitch: Pitch) -> ForceLaw:
     """The force law a pitch asks for."""
     m = pitch.model
     if m.name == "paper":
         return PaperLaw(m.drag, m.magnus, m.spin_damping)
-    raise UnknownNameError("force model", m.name, ["paper"])
+    if m.name == "statcast":
+        return ConstantAccelerationLaw(pitch.ball.mass, m.acceleration, m.gravity)
+    raise UnknownNameError("force model", m.name, MODELS)
 
 
 def noise_force_std(gamma: float, timestep: float, scaling: str) -> float:

@@ -23,7 +23,7 @@ MIN_TIMESTEP, MAX_TIMESTEP = 1e-6, 1.0  # s
 
 SCENES = ("field", "free")
 INTEGRATORS = ("RK4", "Euler", "implicit", "implicitfast")
-MODELS = ("paper",)
+MODELS = ("paper", "statcast")
 NOISE_SCALINGS = ("wiener", "paper")
 
 
@@ -69,6 +69,12 @@ class Model:
     spin_damping: float = _q(0.0, "kg*m^2/s", "spin damping nu (torque -nu omega)", "nonnegative")
     noise: float = _q(0.0, "N", "random force scale gamma", "nonnegative")
     noise_scaling: str = _choice("wiener", NOISE_SCALINGS, "wiener: dB ~ sqrt(h) N(0,1); paper: dB = h N(0,1)")
+    acceleration: tuple[float, float, float] = _q(
+        (0.0, 0.0, -9.81),
+        "m/s^2",
+        "statcast model: the fit's constant total acceleration (gravity included)",
+        kind="vector",
+    )
 
 
 @dataclass(frozen=True)

@@ -45,11 +45,13 @@ class Ids:
     qpos: int  # address of the free joint in qpos (3 position + 4 quaternion)
     dof: int  # address in qvel (3 linear, world frame + 3 angular, body frame)
     zone_geom: int  # -1 in scenes without a zone
+    ground_geom: int  # the ground plane, -1 in free space
     zone_sensor: int  # address in sensordata, -1 without a zone
 
 
-def build_spec(pitch: Pitch) -> mujoco.MjSpec:
-    """The scene of ``pitch`` with its ball, zone and simulation options applied."""
+def build_spec(pitch: Pitch, zone_sensor: bool = True) -> mujoco.MjSpec:
+    """The scene of ``pitch`` with its ball, zone and simulation options applied;
+    ``zone_sensor=False`` removes the ball-zone contact pair and its sensor."""
     spec = mujoco.MjSpec.from_file(str(scene_path(pitch.scene)))
     b = pitch.ball
     body = spec.body("ball")
@@ -67,6 +69,9 @@ def build_spec(pitch: Pitch) -> mujoco.MjSpec:
     if zone is not None:
         spec.mesh("strike_zone").scale = [1.0, 1.0, pitch.zone.top - pitch.zone.bottom]
         zone.pos = [0.0, 0.0, pitch.zone.bottom]
+        if not zone_sensor:
+            spec.delete(spec.pair("ball_zone"))
+            spec.delete(spec.sensor("zone_contact"))
     opt = spec.option
     opt.timestep = pitch.sim.timestep
     opt.integrator = INTEGRATOR_ENUM[pitch.sim.integrator]
@@ -74,8 +79,8 @@ def build_spec(pitch: Pitch) -> mujoco.MjSpec:
     return spec
 
 
-def compile_pitch(pitch: Pitch) -> tuple[mujoco.MjModel, Ids]:
-    model = build_spec(pitch).compile()
+def compile_pitch(pitch: Pitch, zone_sensor: bool = True) -> tuple[mujoco.MjModel, Ids]:
+    model = build_spec(pitch, zone_sensor).compile()
     return model, ids_of(model)
 
 
@@ -89,5 +94,6 @@ def ids_of(model: mujoco.MjModel) -> Ids:
         qpos=int(model.jnt_qposadr[jnt]),
         dof=int(model.jnt_dofadr[jnt]),
         zone_geom=zone,
+        ground_geom=mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_GEOM, "ground"),
         zone_sensor=int(model.sensor_adr[sensor]) if sensor >= 0 else -1,
     )

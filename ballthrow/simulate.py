@@ -5,6 +5,7 @@ from __future__ import annotations
 import mujoco
 import numpy as np
 
+from . import umpire
 from .callback import PassiveForces
 from .forces import law_for, noise_force_std
 from .pitch import Pitch
@@ -51,11 +52,14 @@ def simulate(
     rng: np.random.Generator | None = None,
     stop_at_events: bool = True,
     orientation: np.ndarray | None = None,
+    zone_sensor: bool = True,
 ) -> Trajectory:
     """Simulate ``pitch``. Randomness comes from ``rng`` if given, else from ``seed``
     (default: the pitch's ``sim.seed``). In the field scene the run stops when the ball
-    touches the ground, or is wholly behind home plate; else at ``sim.duration``."""
-    model, ids = compile_pitch(pitch)
+    touches the ground, or is wholly behind home plate; else at ``sim.duration``.
+    ``zone_sensor=False`` compiles the field without the zone's contact pair and sensor
+    (the call then rests on the swept-ball check alone)."""
+    model, ids = compile_pitch(pitch, zone_sensor=zone_sensor)
     data = mujoco.MjData(model)
     law = law_for(pitch)
     rng = rng or rng_for(pitch.sim.seed if seed is None else seed)
@@ -64,6 +68,7 @@ def simulate(
     n = pitch.sim.steps
     field_scene = pitch.scene == "field"
     radius = pitch.ball.radius
+    half_g_h2 = 0.5 * pitch.model.gravity * h * h
 
     t = np.empty(n + 1)
     pos = np.empty((n + 1, 3))
@@ -81,8 +86,6 @@ def simulate(
         quat[k] = data.qpos[qp + 3 : qp + 7]
         vel[k] = data.qvel[dv : dv + 3]
         bspin[k] = data.qvel[dv + 3 : dv + 6]
-        if sensor >= 0:
-            zone_hit[k] = data.sensordata[sensor] > 0
 
     set_release(model, data, ids, pitch, orientation)
     with PassiveForces(data, ids, law) as cb:
@@ -99,14 +102,29 @@ def simulate(
             mujoco.mj_step(model, data)
             k += 1
             record(k)
-            if field_scene and data.ncon and _touches_solid(data, ids):
-                events.append(Event("ground", float(t[k]), tuple(pos[k].tolist())))
+            # mj_step senses and collides at the start of the step: what it reports now is state k - 1
+            if sensor >= 0:
+                zone_hit[k - 1] = data.sensordata[sensor] > 0
+            # The ground plane is checked by geometry: RK4 collides at its sub-stages, so the
+            # contact list left after a step belongs to none of the recorded states.
+            # The ground plane is checked by geometry, not by the contact list (RK4 collides at
+            # sub-stages, and a long step can dip into the ground and bounce out between two
+            # recorded states): state k is down, or state k-1's ballistic path reached z = r.
+            if field_scene and (pos[k, 2] <= radius or pos[k - 1, 2] + vel[k - 1, 2] * h - half_g_h2 <= radius):
+                events.append(_touchdown(t, pos, vel, k, radius, h, pitch.model.gravity))
+                if stop_at_events:
+                    break
+            if field_scene and data.ncon and _touching(data, ids) not in (-1, ids.ground_geom):
+                events.append(Event("ground", float(t[k]), tuple(pos[k].tolist())))  # the mound
                 if stop_at_events:
                     break
             if field_scene and pos[k, 1] < -radius:
                 events.append(Event("passed_plate", float(t[k]), tuple(pos[k].tolist())))
                 if stop_at_events:
                     break
+        if sensor >= 0:  # sense the last state too
+            mujoco.mj_forward(model, data)
+            zone_hit[k] = data.sensordata[sensor] > 0
     if k == n:
         events.append(Event("end", float(t[k]), tuple(pos[k].tolist())))
     s = slice(0, k + 1)
@@ -120,14 +138,36 @@ def simulate(
         events=events,
         zone_contact=zone_hit[s].copy() if sensor >= 0 else None,
     )
+    if field_scene:
+        umpire.call_pitch(traj)
     return traj
 
 
-def _touches_solid(data: mujoco.MjData, ids: Ids) -> bool:
-    """Any contact of the ball with something other than the (inert) strike zone."""
+def _touching(data: mujoco.MjData, ids: Ids) -> int:
+    """The solid geom (not the inert zone) the ball touches in the last contact list; -1 if none."""
     for i in range(data.ncon):
         c = data.contact[i]
         g1, g2 = int(c.geom[0]), int(c.geom[1])
-        if ids.ball_geom in (g1, g2) and ids.zone_geom not in (g1, g2):
-            return True
-    return False
+        if ids.ball_geom in (g1, g2) and ids.zone_geom not in (g1, g2) and c.dist < 0:
+            return g2 if g1 == ids.ball_geom else g1
+    return -1
+
+
+def _touchdown(t: np.ndarray, pos: np.ndarray, vel: np.ndarray, k: int, r: float, h: float, g: float) -> Event:
+    """The ``ground`` event in step k-1 -> k: when the centre came down to z = r. State k may
+    already carry the bounce, so the touchdown is extrapolated from state k-1 with its
+    acceleration (from the step before it; gravity alone at the release)."""
+    if k == 0 or pos[k - 1, 2] <= r:
+        return Event("ground", float(t[k]), tuple(pos[k].tolist()))
+    acc = (vel[k - 1] - vel[k - 2]) / h if k >= 2 else np.array([0.0, 0.0, -g])
+    z, vz, az = pos[k - 1, 2] - r, vel[k - 1, 2], acc[2]  # z + vz tau + az tau^2 / 2 = 0
+    if abs(az) < 1e-12:
+        tau = -z / vz if vz < 0 else h
+    else:
+        disc = vz * vz - 2 * az * z
+        tau = (-vz - np.sqrt(disc)) / az if disc >= 0 else h
+        if tau < 0:
+            tau = (-vz + np.sqrt(disc)) / az
+    tau = float(min(max(tau, 0.0), h))
+    p = pos[k - 1] + vel[k - 1] * tau + 0.5 * acc * tau * tau
+    return Event("ground", float(t[k - 1] + tau), tuple(p.tolist()))

@@ -41,6 +41,8 @@ class Trajectory:
     events: list[Event] = field(default_factory=list)
     zone_contact: np.ndarray | None = None  # per step: did the contact sensor see the zone
     extras: dict[str, Any] = field(default_factory=dict)
+    plate: Any = None  # umpire.PlateCrossing in the field scene, once it crossed the front of the plate
+    call: Any = None  # umpire.Call in the field scene
 
     def __len__(self) -> int:
         return len(self.t)

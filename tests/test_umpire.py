@@ -1,0 +1,171 @@
+"""The umpire: strike zone geometry, no tunnelling, plate crossing, an inert zone."""
+
+import math
+
+import numpy as np
+import pytest
+from conftest import make_pitch
+
+from ballthrow import simulate
+from ballthrow.zone import INCH, PLATE_FRONT_Y, closest_approach, distance_to_zone, polygon_distance
+
+R = 0.0369
+BOTTOM, TOP = 0.4572, 1.0668
+CM = 0.01
+HALF = 8.5 * INCH
+
+
+def straight_pitch(x, z, speed=50.0, h=0.01, vx=0.0):
+    """No gravity, no forces: a straight line along -y through (x, z), from 10 m out."""
+    return make_pitch(
+        scene="field",
+        release=dict(position=(x - vx * 10 / speed, 10.0, z), velocity=(vx, -speed, 0.0), spin=(0, 0, 0)),
+        model=dict(gravity=0.0),
+        sim=dict(duration=1.0, timestep=h),
+    )
+
+
+def test_polygon_distance_exact_values():
+    assert polygon_distance(np.array([0.0, 0.3])) == 0.0
+    assert polygon_distance(np.array([0.0, 17 * INCH + 0.05])) == pytest.approx(0.05)
+    assert polygon_distance(np.array([HALF + 0.02, 12 * INCH])) == pytest.approx(0.02)
+    # beyond the back tip along the y axis: distance to the tip
+    assert polygon_distance(np.array([0.0, -0.03])) == pytest.approx(0.03)
+    # off a 45-degree back edge, along its outward normal
+    mid = np.array([HALF / 2, HALF / 2])
+    n = np.array([1.0, -1.0]) / math.sqrt(2)
+    assert polygon_distance(mid + 0.04 * n) == pytest.approx(0.04)
+    assert distance_to_zone(np.array([0.0, 0.3, TOP + 0.1]), BOTTOM, TOP) == pytest.approx(0.1)
+    assert distance_to_zone(np.array([HALF + 0.03, 0.3, TOP + 0.04]), BOTTOM, TOP) == pytest.approx(0.05)
+
+
+OFF = {"strike": R - CM, "ball": R + CM}
+
+
+@pytest.mark.parametrize("h", [0.001, 0.01])
+@pytest.mark.parametrize("expected", ["strike", "ball"])
+@pytest.mark.parametrize(
+    "face",
+    ["top", "bottom", "left", "right", "top-left", "top-right", "bottom-left", "bottom-right"],
+)
+def test_calls_at_faces_and_edges_at_50_mps(face, expected, h):
+    """Clipped by 1 cm is a strike, missed by 1 cm is a ball, at up to 10 ms steps."""
+    d = OFF[expected]
+    c = d / math.sqrt(2)
+    x, z = {
+        "top": (0.0, TOP + d),
+        "bottom": (0.0, BOTTOM - d),
+        "left": (-HALF - d, 0.8),
+        "right": (HALF + d, 0.8),
+        "top-left": (-HALF - c, TOP + c),
+        "top-right": (HALF + c, TOP + c),
+        "bottom-left": (-HALF - c, BOTTOM - c),
+        "bottom-right": (HALF + c, BOTTOM - c),
+    }[face]
+    tr = simulate(straight_pitch(x, z, h=h))
+    assert tr.plate is not None
+    assert tr.plate.x == pytest.approx(x, abs=1e-9) and tr.plate.z == pytest.approx(z, abs=1e-9)
+    assert tr.call.call == expected, tr.call
+    if expected == "ball":
+        assert tr.call.min_distance == pytest.approx(CM, abs=1e-6)
+
+
+@pytest.mark.parametrize("expected", ["strike", "ball"])
+@pytest.mark.parametrize("face", ["front", "back-left", "back-right", "side-left", "side-right"])
+def test_swept_check_on_every_side_face_any_direction(face, expected):
+    """Paths parallel to each vertical face, 1 cm inside or outside the ball's reach, with
+    0.5 m between samples: only the between-step check can see them."""
+    d = OFF[expected]
+    edges = {
+        "front": ((-HALF, 17 * INCH), (HALF, 17 * INCH)),
+        "side-left": ((-HALF, 8.5 * INCH), (-HALF, 17 * INCH)),
+        "side-right": ((HALF, 17 * INCH), (HALF, 8.5 * INCH)),
+        "back-left": ((0.0, 0.0), (-HALF, 8.5 * INCH)),
+        "back-right": ((HALF, 8.5 * INCH), (0.0, 0.0)),
+    }
+    a, b = (np.array(p) for p in edges[face])
+    u = (b - a) / np.linalg.norm(b - a)
+    n = np.array([u[1], -u[0]])
+    centre = np.array([0.0, 9 * INCH])
+    if n @ ((a + b) / 2 - centre) < 0:
+        n = -n  # outward
+    mid = (a + b) / 2 + d * n
+    speed, h = 50.0, 0.01
+    ts = (np.arange(-4, 4) + 0.5) * h  # samples 0.25 m and more either side of the middle: past every edge's end
+    xy = mid + np.outer(ts * speed, u)
+    pos = np.column_stack([xy, np.full(len(ts), 0.8)])
+    vel = np.tile([*(speed * u), 0.0], (len(ts), 1))
+    approach = closest_approach(pos, vel, h, BOTTOM, TOP, R)
+    assert (approach.touch_step is not None) == (expected == "strike")
+    assert approach.distance == pytest.approx(d, abs=1e-6)
+    # no sample is within reach: the sampled states alone would call every one of them a ball
+    assert distance_to_zone(pos, BOTTOM, TOP).min() > R
+
+
+def test_tunnelling_through_a_corner_caught_between_steps():
+    """At 50 m/s and 10 ms the sensor sees the ball 0.5 m apart; clipping a corner by 1 cm
+    happens between two samples. The sensor misses it, the swept check does not."""
+    c = (R - CM) / math.sqrt(2)
+    tr = simulate(straight_pitch(HALF + c, TOP + c, h=0.01))
+    assert tr.call.call == "strike"
+    assert tr.call.swept_step is not None
+
+
+def test_sensor_fires_on_overlap_and_agrees_with_geometry():
+    tr = simulate(straight_pitch(0.0, 0.8, speed=30.0, h=0.001))
+    assert tr.call.sensor_step is not None
+    hits = np.flatnonzero(tr.zone_contact)
+    d = distance_to_zone(tr.position, BOTTOM, TOP)
+    assert np.all(d[hits] <= R + 1e-6)  # sensor on => the ball overlaps the prism
+    inside = np.flatnonzero(d < R - 1e-4)
+    assert set(inside) <= set(hits)  # overlap => sensor on
+
+
+def test_zone_is_inert():
+    """The trajectory is identical with and without the zone's contact pair and sensor."""
+    p = straight_pitch(0.0, 0.8, speed=40.0, h=0.001)
+    p = p.replace(model=p.model.__class__(gravity=9.81, drag=0.03, magnus=7e-5))
+    a = simulate(p)
+    b = simulate(p, zone_sensor=False)
+    assert a.call.sensor_step is not None
+    assert np.array_equal(a.position, b.position) and np.array_equal(a.velocity, b.velocity)
+    assert np.array_equal(a.spin, b.spin)
+
+
+def test_plate_crossing_interpolated_exactly_for_constant_acceleration():
+    v0 = np.array([1.0, -40.0, 2.0])
+    r0 = np.array([0.2, 16.0, 1.8])
+    p = make_pitch(
+        scene="field",
+        release=dict(position=tuple(r0), velocity=tuple(v0), spin=(0, 0, 0)),
+        sim=dict(duration=1.0, timestep=0.01),
+    )
+    tr = simulate(p)
+    t = (r0[1] - PLATE_FRONT_Y) / -v0[1]
+    assert tr.plate.t == pytest.approx(t, abs=1e-9)
+    assert tr.plate.x == pytest.approx(r0[0] + v0[0] * t, abs=1e-9)
+    assert tr.plate.z == pytest.approx(r0[2] + v0[2] * t - 0.5 * 9.81 * t * t, abs=1e-9)
+    speed = np.linalg.norm(v0 + np.array([0, 0, -9.81]) * t)
+    assert tr.plate.speed == pytest.approx(speed, abs=1e-9)
+    assert "plate" in [e.kind for e in tr.events]
+
+
+def test_bounced_pitch_has_no_call():
+    p = make_pitch(
+        scene="field",
+        release=dict(position=(0.0, 16.0, 1.8), velocity=(0.0, -30.0, -8.0), spin=(0, 0, 0)),
+        sim=dict(duration=1.0, timestep=0.001),
+    )
+    tr = simulate(p)
+    assert tr.plate is None and tr.call.call is None
+    assert tr.events[0].kind == "ground" and "bounced" in tr.call.reason
+
+
+def test_pitch_thrown_away_from_plate_has_no_call():
+    p = make_pitch(
+        scene="field",
+        release=dict(position=(0.0, 16.0, 1.8), velocity=(0.0, 10.0, 10.0), spin=(0, 0, 0)),
+        sim=dict(duration=0.5, timestep=0.001),
+    )
+    tr = simulate(p)
+    assert tr.plate is None and tr.call.call is None
