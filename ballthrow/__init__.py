@@ -1,5 +1,10 @@
 """ballthrow: thrown balls in MuJoCo, after Tachibana & Kawai's "Ball Throw Simulation in Game"."""
 
+import os
+
+# Headless rendering: MuJoCo picks its OpenGL backend when it is first imported.
+os.environ.setdefault("MUJOCO_GL", "egl")
+
 from .errors import BallthrowError, InputError, RenderError, UnknownNameError
 from .pitch import Pitch, load_pitch, preset_names
 from .simulate import simulate

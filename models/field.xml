@@ -15,6 +15,7 @@
 
   <asset>
     <include file="ball_assets.xml"/>
+    <texture name="sky" type="skybox" builtin="gradient" rgb1="0.45 0.65 0.90" rgb2="0.90 0.95 1.0" width="256" height="256"/>
     <texture name="grass" type="2d" builtin="checker" rgb1="0.20 0.45 0.18" rgb2="0.22 0.50 0.20"
              width="512" height="512" mark="none"/>
     <material name="grass" texture="grass" texrepeat="40 40" reflectance="0"/>
@@ -56,10 +57,10 @@
 
     <include file="ball.xml"/>
 
-    <camera name="catcher" pos="0 -3.0 1.05" xyaxes="1 0 0 0 0.03 1" fovy="24"/>
-    <camera name="side" pos="11.0 9.2 1.4" xyaxes="0 1 0 0 0 1" fovy="75"/>
-    <camera name="pitcher" pos="0 21.5 2.4" xyaxes="-1 0 0 0 0.07 1" fovy="16"/>
-    <camera name="overhead" pos="0 9.2 30" xyaxes="0 1 0 -1 0 0" fovy="40"/>
+    <camera name="catcher" pos="0 -3.2 1.25" xyaxes="1 0 0 0 0.12 1" fovy="24"/>
+    <camera name="side" pos="9.0 8.6 1.3" xyaxes="0 1 0 0 0 1" fovy="58"/>
+    <camera name="pitcher" pos="0 21.5 2.4" xyaxes="-1 0 0 0 -0.074 1" fovy="16"/>
+    <camera name="overhead" pos="0 8.8 20" xyaxes="0 1 0 -1 0 0" fovy="50"/>
   </worldbody>
 
   <contact>

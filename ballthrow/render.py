@@ -1,0 +1,272 @@
+"""Offscreen video of a pitch: MuJoCo's renderer, a trail of user geoms, a Pillow overlay,
+frames streamed to ffmpeg (mediapy.VideoWriter) and renamed into place only when complete."""
+
+from __future__ import annotations
+
+import math
+import os
+import sys
+from collections.abc import Iterator
+from dataclasses import dataclass
+from pathlib import Path
+
+import mujoco
+import numpy as np
+
+from . import overlay
+from .errors import InputError, RenderError, UnknownNameError
+from .outputs import atomic_path, check_writable
+from .pitch import Pitch
+from .scene import build_spec
+from .simulate import simulate
+from .trajectory import Trajectory
+from .zone import hermite
+
+QUALITIES = ("draft", "high")
+LAYOUTS = ("separate", "side-by-side")
+DEFAULT_CAMERA = {"field": "catcher", "free": "overview"}
+DEFAULT_SLOWMO = {"field": 8.0, "free": 1.0}
+TRAIL_RGBA = np.array([1.0, 0.62, 0.1, 0.9], dtype=np.float32)
+MAX_TRAIL_SEGMENTS = 600
+
+
+@dataclass(frozen=True)
+class RenderOptions:
+    cameras: tuple[str, ...] = ()  # () = the scene's default camera
+    fps: int = 60
+    slowmo: float | None = None  # simulated seconds play this many times slower (None: per scene)
+    size: tuple[int, int] = (1280, 720)  # width, height
+    trail: bool = True
+    quality: str = "high"  # draft: no shadows, reflections or multisampling
+    layout: str = "separate"  # several cameras: one file each, or side by side in one
+    hud: bool = True
+    hold: float = 1.0  # seconds of video that hold the last frame
+
+    def validated(self) -> RenderOptions:
+        w, h = self.size
+        if not (16 <= w <= 1920 and 16 <= h <= 1080) or w % 2 or h % 2:
+            raise InputError(f"--size: {w}x{h} is not allowed; use even sizes from 16x16 up to 1920x1080")
+        if not 1 <= self.fps <= 240:
+            raise InputError(f"--fps: {self.fps} is outside 1 .. 240")
+        if self.slowmo is not None and not 0.01 <= self.slowmo <= 1000:
+            raise InputError(f"--slowmo: {self.slowmo} is outside 0.01 .. 1000")
+        if self.quality not in QUALITIES:
+            raise UnknownNameError("quality", self.quality, QUALITIES)
+        if self.layout not in LAYOUTS:
+            raise UnknownNameError("layout", self.layout, LAYOUTS)
+        if not 0 <= self.hold <= 60:
+            raise InputError(f"--hold: {self.hold} s is outside 0 .. 60 s")
+        return self
+
+
+def camera_names(model: mujoco.MjModel) -> list[str]:
+    return [model.camera(i).name for i in range(model.ncam)]
+
+
+def _look_at(eye: np.ndarray, target: np.ndarray) -> np.ndarray:
+    """A MuJoCo camera quaternion looking from ``eye`` at ``target`` with +z up in the image."""
+    zc = eye - target
+    zc /= np.linalg.norm(zc)
+    xc = np.cross([0.0, 0.0, 1.0], zc)
+    xc = xc / np.linalg.norm(xc) if np.linalg.norm(xc) > 1e-9 else np.array([1.0, 0.0, 0.0])
+    yc = np.cross(zc, xc)
+    quat = np.empty(4)
+    mujoco.mju_mat2Quat(quat, np.column_stack([xc, yc, zc]).ravel())
+    return quat
+
+
+def render_model(pitch: Pitch, traj: Trajectory, options: RenderOptions) -> mujoco.MjModel:
+    """The pitch's scene, set up for the camera work: in free space the 'overview' camera is
+    aimed to keep the whole trajectory in view and the ball is drawn big enough to see."""
+    model = build_spec(pitch).compile()
+    if options.quality == "draft":
+        model.vis.quality.offsamples = 0
+    if pitch.scene == "free":
+        lo, hi = traj.position.min(axis=0), traj.position.max(axis=0)
+        centre, extent = (lo + hi) / 2, max(float(np.linalg.norm(hi - lo)) / 2, 1.0)
+        cam = model.camera("overview")
+        fovy = math.radians(float(model.cam_fovy[cam.id]))
+        aspect = options.size[0] / options.size[1]
+        distance = 1.15 * extent / math.sin(min(fovy, fovy * aspect) / 2)
+        direction = np.array([1.0, -0.35, 0.45])
+        eye = centre + distance * direction / np.linalg.norm(direction)
+        model.cam_pos[cam.id] = eye
+        model.cam_quat[cam.id] = _look_at(eye, centre)
+        model.vis.map.zfar = float(4 * distance / max(model.stat.extent, 1e-9))
+        ball_geoms = [i for i in range(model.ngeom) if model.geom_bodyid[i] == model.body("ball").id]
+        scale = max(1.0, 0.012 * extent / pitch.ball.radius)
+        for g in ball_geoms:  # visual only: rendering never steps this model
+            model.geom_size[g] *= scale
+            model.geom_rbound[g] *= scale
+    return model
+
+
+def _state_at(traj: Trajectory, t: float) -> tuple[int, np.ndarray, np.ndarray]:
+    """Step index, position (cubic Hermite) and orientation (rotated by the spin) at time t."""
+    k = int(np.clip(np.searchsorted(traj.t, t, side="right") - 1, 0, max(len(traj) - 2, 0)))
+    if len(traj) == 1:
+        return 0, traj.position[0], traj.quaternion[0]
+    h = float(traj.t[k + 1] - traj.t[k])
+    s = float(np.clip((t - traj.t[k]) / h, 0.0, 1.0))
+    p = traj.position
+    v = traj.velocity
+    pos = hermite(p[k], v[k], p[k + 1], v[k + 1], h, np.array([s]))[0]
+    w = traj.spin[k]
+    angle = float(np.linalg.norm(w)) * s * h
+    quat = traj.quaternion[k].copy()
+    if angle > 0:
+        dq = np.empty(4)
+        mujoco.mju_axisAngle2Quat(dq, w / np.linalg.norm(w), angle)
+        mujoco.mju_mulQuat(quat, dq, traj.quaternion[k].copy())
+    return k, pos, quat
+
+
+def frame_times(traj: Trajectory, options: RenderOptions) -> np.ndarray:
+    """Simulated time of every frame, the final hold included."""
+    slowmo = options.slowmo or DEFAULT_SLOWMO[traj.pitch.scene]
+    end = float(traj.t[-1])
+    n = int(math.floor(end * slowmo * options.fps + 1e-9)) + 1
+    times = np.minimum(np.arange(n) / (options.fps * slowmo), end)
+    return np.concatenate([times, np.full(int(round(options.hold * options.fps)), end)])
+
+
+class FrameMaker:
+    """Renders frames of one trajectory from one camera."""
+
+    def __init__(self, traj: Trajectory, camera: str, options: RenderOptions, model: mujoco.MjModel | None = None):
+        self.traj, self.options = traj, options
+        self.model = model or render_model(traj.pitch, traj, options)
+        valid = camera_names(self.model)
+        if camera not in valid:
+            raise UnknownNameError(f"camera in scene {traj.pitch.scene!r}", camera, valid)
+        self.camera = camera
+        self.data = mujoco.MjData(self.model)
+        w, h = options.size
+        try:
+            self.renderer = mujoco.Renderer(self.model, height=h, width=w)
+        except Exception as e:  # no GL context: EGL/OSMesa missing
+            raise RenderError(
+                f"offscreen rendering with MUJOCO_GL={os.environ.get('MUJOCO_GL', '')} failed ({e.__class__.__name__}: "
+                f"{str(e).splitlines()[0] if str(e) else ''}); install Mesa's EGL (apt-get install libegl1 libgl1-mesa-dri) "
+                "or OSMesa (apt-get install libosmesa6) and set MUJOCO_GL=osmesa"
+            ) from None
+        if options.quality == "draft":
+            self.renderer.scene.flags[mujoco.mjtRndFlag.mjRND_SHADOW] = False
+            self.renderer.scene.flags[mujoco.mjtRndFlag.mjRND_REFLECTION] = False
+        self._ball = self.model.body("ball")
+        self._qadr = int(self.model.jnt_qposadr[self._ball.jntadr[0]])
+        self._trail_width = float(self.model.geom_size[self.model.geom("ball").id][0]) * 0.45
+        self.hud_title = f"{traj.pitch.name}  [{camera}]"
+
+    def close(self) -> None:
+        self.renderer.close()
+
+    def frame(self, t: float) -> np.ndarray:
+        k, pos, quat = _state_at(self.traj, t)
+        q = self._qadr
+        self.data.qpos[q : q + 3] = pos
+        self.data.qpos[q + 3 : q + 7] = quat
+        mujoco.mj_forward(self.model, self.data)
+        self.renderer.update_scene(self.data, camera=self.camera)
+        if self.options.trail:
+            self._add_trail(k, pos)
+        img = self.renderer.render()
+        if self.options.hud:
+            img = overlay.draw(img, self._hud(t, k))
+        return img
+
+    def _hud(self, t: float, k: int) -> overlay.Hud:
+        tr = self.traj
+        plate = tr.plate
+        known = plate is not None and t >= plate.t
+        ended = t >= tr.t[-1] and tr.call is not None
+        return overlay.Hud(
+            t=t,
+            speed=float(np.linalg.norm(tr.velocity[k])),
+            spin=float(np.linalg.norm(tr.spin[k])),
+            title=self.hud_title,
+            call=tr.call.call if tr.call is not None and (known or ended) and tr.call.call else None,
+            plate=(plate.x, plate.z) if known and plate is not None else None,
+        )
+
+    def _add_trail(self, k: int, pos: np.ndarray) -> None:
+        pts = self.traj.position[: k + 1]
+        stride = max(1, math.ceil(len(pts) / MAX_TRAIL_SEGMENTS))
+        pts = np.vstack([pts[::stride], pos])
+        scene = self.renderer.scene
+        free = scene.maxgeom - scene.ngeom
+        for a, b in zip(pts[:-1][-free:], pts[1:][-free:], strict=True):
+            if np.allclose(a, b):
+                continue
+            g = scene.geoms[scene.ngeom]
+            mujoco.mjv_initGeom(
+                g, mujoco.mjtGeom.mjGEOM_CAPSULE, np.zeros(3), np.zeros(3), np.eye(3).ravel(), TRAIL_RGBA
+            )
+            mujoco.mjv_connector(g, mujoco.mjtGeom.mjGEOM_CAPSULE, self._trail_width, a, b)
+            scene.ngeom += 1
+
+
+def _ffmpeg() -> None:
+    import imageio_ffmpeg
+    import mediapy
+
+    mediapy.set_ffmpeg(imageio_ffmpeg.get_ffmpeg_exe())
+
+
+def output_paths(out: Path, cameras: tuple[str, ...], layout: str) -> list[Path]:
+    if len(cameras) == 1 or layout == "side-by-side":
+        return [out]
+    return [out.with_name(f"{out.stem}-{cam}{out.suffix}") for cam in cameras]
+
+
+def iter_frames(makers: list[FrameMaker], times: np.ndarray) -> Iterator[np.ndarray]:
+    for t in times:
+        frames = [m.frame(float(t)) for m in makers]
+        yield frames[0] if len(frames) == 1 else np.concatenate(frames, axis=1)
+
+
+def render_pitch(
+    pitch: Pitch,
+    out: str | Path,
+    options: RenderOptions = RenderOptions(),
+    traj: Trajectory | None = None,
+    progress: bool | None = None,
+) -> list[Path]:
+    """Simulate (unless ``traj`` is given) and render ``pitch``; returns the files written."""
+    import mediapy
+    from tqdm import tqdm
+
+    options = options.validated()
+    out = Path(out)
+    if out.suffix.lower() != ".mp4":
+        raise InputError(f"--out: {str(out)!r} must end in .mp4")
+    cameras = options.cameras or (DEFAULT_CAMERA[pitch.scene],)
+    paths = output_paths(out, cameras, options.layout)
+    for p in paths:
+        check_writable(p)
+    traj = traj or simulate(pitch)
+    model = render_model(pitch, traj, options)
+    for cam in cameras:  # names first, before any work
+        if cam not in camera_names(model):
+            raise UnknownNameError(f"camera in scene {pitch.scene!r}", cam, camera_names(model))
+    _ffmpeg()
+    times = frame_times(traj, options)
+    groups = [list(cameras)] if options.layout == "side-by-side" else [[c] for c in cameras]
+    progress = sys.stderr.isatty() if progress is None else progress
+    w, h = options.size
+    crf = 18 if options.quality == "high" else 26
+    with tqdm(total=len(times) * len(cameras), unit="frame", disable=not progress, file=sys.stderr) as bar:
+        for path, group in zip(paths, groups, strict=True):
+            makers = [FrameMaker(traj, cam, options, model) for cam in group]
+            try:
+                with (
+                    atomic_path(path) as tmp,
+                    mediapy.VideoWriter(tmp, shape=(h, w * len(group)), fps=options.fps, crf=crf) as writer,
+                ):
+                    for frame in iter_frames(makers, times):
+                        writer.add_image(frame)
+                        bar.update(len(group))
+            finally:
+                for m in makers:
+                    m.close()
+    return paths
