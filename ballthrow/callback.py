@@ -25,7 +25,8 @@ class PassiveForces:
         self._qvel = memoryview(data.qvel[a : a + 6])
         self._qfrc = memoryview(data.qfrc_passive[a : a + 6])
         self._xmat = memoryview(data.xmat[ids.ball_body])
-        self._force = law.scalar_force
+        self._force = law.kernel
+        self._params = law.params
         self._c = law.torque_coefficient
         self.noise = (0.0, 0.0, 0.0)
         self._previous: Any = None
@@ -39,7 +40,7 @@ class PassiveForces:
         wx = r0 * bx + r1 * by + r2 * bz
         wy = r3 * bx + r4 * by + r5 * bz
         wz = r6 * bx + r7 * by + r8 * bz
-        fx, fy, fz = self._force(vx, vy, vz, wx, wy, wz)
+        fx, fy, fz = self._force(vx, vy, vz, wx, wy, wz, self._params)
         nx, ny, nz = self.noise
         c = self._c
         q = self._qfrc

@@ -158,6 +158,67 @@ def cmd_statcast(args: argparse.Namespace) -> int:
     return 0
 
 
+def _setup_ensemble(p: argparse.ArgumentParser) -> None:
+    add_pitch_args(p)
+    p.add_argument("-n", type=int, required=True, help="number of realisations")
+    p.add_argument("--seed", type=int, default=None, help="seed of all randomness (default: the pitch's sim.seed)")
+    p.add_argument(
+        "--csv", metavar="OUT.csv", help="one row per realisation (SI; empty plate fields if it never crossed)"
+    )
+    p.add_argument("--json", action="store_true", help="print the summary as JSON")
+    p.add_argument("--plot", metavar="DIR", help="write the zone chart with the crossings and covariance ellipses")
+    p.add_argument("--workers", type=int, default=None, help="processes (default: all cores)")
+
+
+@command("ensemble", _setup_ensemble)
+def cmd_ensemble(args: argparse.Namespace) -> int:
+    """Run N stochastic realisations of a pitch at once; summarise where they cross the plate."""
+    import csv
+    import math
+    import time
+    from contextlib import nullcontext
+
+    from . import ensemble
+    from .outputs import atomic_text, check_writable
+
+    pitch = pitch_from(args)
+    if not 1 <= args.n <= 100_000_000:
+        raise InputError(f"-n: {args.n} is outside 1 .. 100000000")
+    if args.seed is not None and args.seed < 0:
+        raise InputError(f"--seed: must be a non-negative integer, got {args.seed}")
+    if args.workers is not None and args.workers < 1:
+        raise InputError(f"--workers: must be at least 1, got {args.workers}")
+    if pitch.sim.integrator not in ("RK4", "Euler"):
+        raise InputError(f"sim.integrator: the ensemble engine runs RK4 or Euler, not {pitch.sim.integrator}")
+    if args.csv:
+        check_writable(args.csv)
+    summary = ensemble.Summary()
+    t0 = time.perf_counter()
+    with atomic_text(args.csv) if args.csv else nullcontext() as f:
+        writer = csv.writer(f) if f else None
+        if writer:
+            writer.writerow(ensemble.COLUMNS)
+        for start, rows in ensemble.run(pitch, args.n, args.seed, args.workers):
+            summary.add(rows)
+            if writer:
+                for i, row in enumerate(rows):
+                    vals = ["" if math.isnan(x) else repr(float(x)) for x in row[:9]]
+                    writer.writerow([start + i, *vals, ensemble.CALL_NAMES[int(row[9])]])
+    seconds = time.perf_counter() - t0
+    out = summary.as_dict() | {"seconds": seconds, "pitches_per_second": args.n / seconds}
+    if args.plot:
+        from pathlib import Path
+
+        from .ensemble_plot import zone_chart
+
+        out["plot"] = str(zone_chart(pitch, summary, Path(args.plot) / f"{pitch.name}-ensemble.png"))
+    if args.json:
+        print(json.dumps(out, indent=2))
+    else:
+        print(report.ensemble_text(pitch, out))
+    return 0
+
+
 def _setup_presets(p: argparse.ArgumentParser) -> None:
     p.add_argument("--schema", action="store_true", help="list every pitch-file key with its unit and default")
     p.add_argument("--show", metavar="NAME", help="print one preset's TOML")

@@ -1,10 +1,10 @@
 """The force laws, as pure functions of velocity and spin.
 
-Every law has two faces that must agree (a test checks it):
-- ``force(v, w)``: numpy, on one ball (shape (3,)) or many (shape (..., 3)); used by the
-  ensemble engine and the tests;
-- ``scalar_force(vx, vy, vz, wx, wy, wz)``: plain floats, the fast path the MuJoCo passive
-  callback runs four times per RK4 step.
+Every law is one pure scalar function ``kernel(vx, vy, vz, wx, wy, wz, params) -> (fx, fy, fz)``
+of plain float arithmetic: the MuJoCo passive callback calls it as Python four times per RK4
+step, and the ensemble engine compiles the very same function with numba for millions of balls.
+``force(v, w)`` is the numpy face of the same law, on one ball (shape (3,)) or many
+(shape (..., 3)); a test checks that the two agree.
 Spin decay is a torque ``-spin_decay_rate * I * omega``-style linear law, returned as the
 coefficient ``torque_coefficient`` (torque = -c omega, in any frame: it is isotropic).
 
@@ -14,6 +14,7 @@ per step by the caller (see :func:`noise_force_std`)."""
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Protocol
 
@@ -26,11 +27,28 @@ from .pitch import MODELS, Pitch
 class ForceLaw(Protocol):
     torque_coefficient: float
 
+    @property
+    def kernel(self) -> Callable[..., tuple[float, float, float]]: ...
+
+    @property
+    def params(self) -> tuple[float, ...]: ...
+
     def force(self, v: np.ndarray, w: np.ndarray) -> np.ndarray: ...
 
-    def scalar_force(
-        self, vx: float, vy: float, vz: float, wx: float, wy: float, wz: float
-    ) -> tuple[float, float, float]: ...
+
+def paper_force(vx: float, vy: float, vz: float, wx: float, wy: float, wz: float, p) -> tuple:  # noqa: ANN001
+    """The paper's F = -rho v - mu v x omega; p = (rho, mu)."""
+    rho, mu = p[0], p[1]
+    return (
+        -rho * vx - mu * (vy * wz - vz * wy),
+        -rho * vy - mu * (vz * wx - vx * wz),
+        -rho * vz - mu * (vx * wy - vy * wx),
+    )
+
+
+def constant_force(vx: float, vy: float, vz: float, wx: float, wy: float, wz: float, p) -> tuple:  # noqa: ANN001
+    """A constant force; p = (fx, fy, fz)."""
+    return (p[0], p[1], p[2])
 
 
 @dataclass(frozen=True)
@@ -41,23 +59,19 @@ class PaperLaw:
     magnus: float  # mu [kg/rad]
     spin_damping: float  # nu [kg m^2/s]
 
+    kernel = staticmethod(paper_force)
+
     @property
     def torque_coefficient(self) -> float:
         return self.spin_damping
 
+    @property
+    def params(self) -> tuple[float, ...]:
+        return (self.drag, self.magnus)
+
     def force(self, v: np.ndarray, w: np.ndarray) -> np.ndarray:
         v = np.asarray(v, dtype=float)
         return -self.drag * v - self.magnus * np.cross(v, np.asarray(w, dtype=float))
-
-    def scalar_force(
-        self, vx: float, vy: float, vz: float, wx: float, wy: float, wz: float
-    ) -> tuple[float, float, float]:
-        rho, mu = self.drag, self.magnus
-        return (
-            -rho * vx - mu * (vy * wz - vz * wy),
-            -rho * vy - mu * (vz * wx - vx * wz),
-            -rho * vz - mu * (vx * wy - vy * wx),
-        )
 
 
 @dataclass(frozen=True)
@@ -69,18 +83,15 @@ class ConstantAccelerationLaw:
     acceleration: tuple[float, float, float]
     gravity: float
     torque_coefficient: float = 0.0
+    kernel = staticmethod(constant_force)
 
-    def _f(self) -> tuple[float, float, float]:
+    @property
+    def params(self) -> tuple[float, ...]:
         ax, ay, az = self.acceleration
         return (self.mass * ax, self.mass * ay, self.mass * (az + self.gravity))
 
     def force(self, v: np.ndarray, w: np.ndarray) -> np.ndarray:
-        return np.broadcast_to(np.array(self._f()), np.shape(v)).copy()
-
-    def scalar_force(
-        self, vx: float, vy: float, vz: float, wx: float, wy: float, wz: float
-    ) -> tuple[float, float, float]:
-        return self._f()
+        return np.broadcast_to(np.array(self.params), np.shape(v)).copy()
 
 
 def law_for(pitch: Pitch) -> ForceLaw:

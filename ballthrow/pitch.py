@@ -95,7 +95,23 @@ class Sim:
         return max(1, round(self.duration / self.timestep))
 
 
-SECTIONS: dict[str, type] = {"ball": Ball, "release": Release, "model": Model, "zone": Zone, "sim": Sim}
+@dataclass(frozen=True)
+class Scatter:
+    """Release scatter of an ensemble (Gaussian standard deviations); a single run ignores it."""
+
+    speed: float = _q(0.0, "m/s", "release speed", "nonnegative")
+    direction: float = _q(0.0, "rad", "angle of the release velocity off its aim", "nonnegative")
+    spin: float = _q(0.0, "rad/s", "spin rate", "nonnegative")
+    position: float = _q(0.0, "m", "release point, per coordinate", "nonnegative")
+
+    @property
+    def any(self) -> bool:
+        return any((self.speed, self.direction, self.spin, self.position))
+
+
+SECTIONS: dict[str, type] = {
+    "ball": Ball, "release": Release, "model": Model, "zone": Zone, "sim": Sim, "scatter": Scatter,
+}  # fmt: skip
 TOP_LEVEL = ("scene", "name", "description")
 
 
@@ -109,6 +125,7 @@ class Pitch:
     model: Model = field(default_factory=Model)
     zone: Zone = field(default_factory=Zone)
     sim: Sim = field(default_factory=Sim)
+    scatter: Scatter = field(default_factory=Scatter)
 
     def replace(self, **sections: Any) -> Pitch:
         return dataclasses.replace(self, **sections)

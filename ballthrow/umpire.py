@@ -70,7 +70,7 @@ def plate_crossing(traj: Trajectory, y_plane: float = PLATE_FRONT_Y) -> PlateCro
     h = float(traj.t[k + 1] - traj.t[k])
     p0, p1 = traj.position[k], traj.position[k + 1]
     v0, v1 = traj.velocity[k], traj.velocity[k + 1]
-    s = hermite_crossing(p0, v0, p1, v1, h, 1, y_plane)
+    s = float(hermite_crossing(p0, v0, p1, v1, h, 1, y_plane))
     p = hermite(p0, v0, p1, v1, h, np.array([s]))[0]
     v = v0 + s * (v1 - v0)
     return PlateCrossing(

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+import numba
 import numpy as np
 
 INCH = 0.0254
@@ -59,16 +60,16 @@ def hermite(p0: np.ndarray, v0: np.ndarray, p1: np.ndarray, v1: np.ndarray, h: f
 
 def hermite_crossing(
     p0: np.ndarray, v0: np.ndarray, p1: np.ndarray, v1: np.ndarray, h: float, axis: int, value: float
-) -> float:
+) -> np.ndarray:
     """The fraction s of a step where coordinate ``axis`` of the Hermite path equals ``value``
-    (it must change sign over the step): a linear guess refined by Newton on the cubic."""
-    s = (p0[axis] - value) / (p0[axis] - p1[axis])
+    (it must change sign over the step): a linear guess refined by Newton on the cubic.
+    States (..., 3); returns s of shape (...)."""
+    a, b = p0[..., axis], p1[..., axis]
+    s = np.clip((a - value) / np.where(a != b, a - b, 1.0), 0.0, 1.0)
     for _ in range(8):
-        ps = hermite(p0, v0, p1, v1, h, np.array([s, s + 1e-7]))
-        slope = (ps[1, axis] - ps[0, axis]) / 1e-7
-        if slope == 0:
-            break
-        s = float(np.clip(s - (ps[0, axis] - value) / slope, 0.0, 1.0))
+        ps = hermite(p0, v0, p1, v1, h, np.stack([s, s + 1e-7], axis=-1))[..., axis]
+        slope = (ps[..., 1] - ps[..., 0]) / 1e-7
+        s = np.clip(s - (ps[..., 0] - value) / np.where(slope != 0, slope, 1.0), 0.0, 1.0)
     return s
 
 
@@ -103,15 +104,105 @@ def closest_approach(pos: np.ndarray, vel: np.ndarray, h: float, bottom: float, 
     slack = 0.5 * arc[steps] / (COARSE - 1)  # the same bound between coarse samples
     todo = np.flatnonzero(d_coarse - slack <= max(d_coarse.min(), radius))
     a, b = s[np.maximum(i[todo] - 1, 0)], s[np.minimum(i[todo] + 1, COARSE - 1)]
-    q0, q1, u0, u1 = p0[todo], p1[todo], v0[todo], v1[todo]
+    refined = np.minimum(_ternary(p0[todo], v0[todo], p1[todo], v1[todo], h, bottom, top, a, b), d_coarse[todo])
+    touching = steps[todo[refined <= radius]]
+    return Approach(float(refined.min()), int(touching[0]) if len(touching) else None)
+
+
+def _ternary(
+    p0: np.ndarray, v0: np.ndarray, p1: np.ndarray, v1: np.ndarray, h: float, bottom: float, top: float,
+    a: np.ndarray, b: np.ndarray,
+) -> np.ndarray:  # fmt: skip
+    """Minimum distance of each row's Hermite path to the zone inside the bracket [a, b]."""
 
     def f(x: np.ndarray) -> np.ndarray:
-        return distance_to_zone(hermite(q0, u0, q1, u1, h, x[:, None])[:, 0], bottom, top)
+        return distance_to_zone(hermite(p0, v0, p1, v1, h, x[:, None])[:, 0], bottom, top)
 
     for _ in range(REFINE):
         m1, m2 = a + (b - a) / 3, b - (b - a) / 3
         left = f(m1) < f(m2)
         a, b = np.where(left, a, m1), np.where(left, m2, b)
-    refined = np.minimum(f((a + b) / 2), d_coarse[todo])
-    touching = steps[todo[refined <= radius]]
-    return Approach(float(refined.min()), int(touching[0]) if len(touching) else None)
+    return f((a + b) / 2)
+
+
+def refined_min_distance(
+    p0: np.ndarray, v0: np.ndarray, p1: np.ndarray, v1: np.ndarray, h: float, bottom: float, top: float
+) -> np.ndarray:
+    """Exact minimum distance to the zone of each row's step path (rows of states (M, 3)):
+    coarse samples for the bracket, then ternary search, as :func:`closest_approach` does."""
+    s = np.linspace(0.0, 1.0, COARSE)
+    d = distance_to_zone(hermite(p0, v0, p1, v1, h, np.broadcast_to(s, (len(p0), COARSE))), bottom, top)
+    i = d.argmin(axis=1)
+    a, b = s[np.maximum(i - 1, 0)], s[np.minimum(i + 1, COARSE - 1)]
+    return np.minimum(_ternary(p0, v0, p1, v1, h, bottom, top, a, b), d.min(axis=1))
+
+
+@numba.njit(cache=True)
+def prism_distance(x: float, y: float, z: float, bottom: float, top: float) -> float:
+    """:func:`distance_to_zone` for one point, compiled (numba) for the ensemble engine: the
+    same rule (a test checks the two agree)."""
+    # the plate pentagon, counter-clockwise: (-a, f), (-a, s), (0, 0), (a, s), (a, f)
+    a, s, f = 8.5 * INCH, 8.5 * INCH, 17 * INCH
+    vx0, vy0, vx1, vy1, vx2, vy2, vx3, vy3, vx4, vy4 = -a, f, -a, s, 0.0, 0.0, a, s, a, f
+    best = 1e300
+    inside = True
+    for ax, ay, bx, by in (
+        (vx0, vy0, vx1, vy1), (vx1, vy1, vx2, vy2), (vx2, vy2, vx3, vy3), (vx3, vy3, vx4, vy4), (vx4, vy4, vx0, vy0),
+    ):  # fmt: skip
+        ex, ey = bx - ax, by - ay
+        rx, ry = x - ax, y - ay
+        if rx * ey - ry * ex > 0.0:  # outside this edge's line (outward normal (ey, -ex))
+            inside = False
+        t = (rx * ex + ry * ey) / (ex * ex + ey * ey)
+        t = 0.0 if t < 0.0 else (1.0 if t > 1.0 else t)
+        dx, dy = rx - t * ex, ry - t * ey
+        d2 = dx * dx + dy * dy
+        if d2 < best:
+            best = d2
+    dxy = 0.0 if inside else best**0.5
+    dz = bottom - z if z < bottom else (z - top if z > top else 0.0)
+    return (dxy * dxy + dz * dz) ** 0.5
+
+
+@numba.njit(cache=True)
+def step_min_distance(
+    x0: float, y0: float, z0: float, ux0: float, uy0: float, uz0: float,
+    x1: float, y1: float, z1: float, ux1: float, uy1: float, uz1: float,
+    h: float, bottom: float, top: float,
+) -> float:  # fmt: skip
+    """:func:`refined_min_distance` for one step in plain float arithmetic (coarse samples of
+    the Hermite path, then ternary search in the best bracket), for the compiled engine."""
+    best, best_i = 1e300, 0
+    for i in range(COARSE):
+        d = _hermite_distance(x0, y0, z0, ux0, uy0, uz0, x1, y1, z1, ux1, uy1, uz1, h, bottom, top, i / (COARSE - 1))
+        if d < best:
+            best, best_i = d, i
+    a = max(best_i - 1, 0) / (COARSE - 1)
+    b = min(best_i + 1, COARSE - 1) / (COARSE - 1)
+    for _ in range(REFINE):
+        m1, m2 = a + (b - a) / 3, b - (b - a) / 3
+        f1 = _hermite_distance(x0, y0, z0, ux0, uy0, uz0, x1, y1, z1, ux1, uy1, uz1, h, bottom, top, m1)
+        f2 = _hermite_distance(x0, y0, z0, ux0, uy0, uz0, x1, y1, z1, ux1, uy1, uz1, h, bottom, top, m2)
+        if f1 < f2:
+            b = m2
+        else:
+            a = m1
+    d = _hermite_distance(x0, y0, z0, ux0, uy0, uz0, x1, y1, z1, ux1, uy1, uz1, h, bottom, top, (a + b) / 2)
+    return min(d, best)
+
+
+@numba.njit(cache=True)
+def _hermite_distance(
+    x0: float, y0: float, z0: float, ux0: float, uy0: float, uz0: float,
+    x1: float, y1: float, z1: float, ux1: float, uy1: float, uz1: float,
+    h: float, bottom: float, top: float, s: float,
+) -> float:  # fmt: skip
+    s2, s3 = s * s, s * s * s
+    h00, h10, h01, h11 = 2 * s3 - 3 * s2 + 1, (s3 - 2 * s2 + s) * h, -2 * s3 + 3 * s2, (s3 - s2) * h
+    return prism_distance(
+        h00 * x0 + h10 * ux0 + h01 * x1 + h11 * ux1,
+        h00 * y0 + h10 * uy0 + h01 * y1 + h11 * uy1,
+        h00 * z0 + h10 * uz0 + h01 * z1 + h11 * uz1,
+        bottom,
+        top,
+    )
