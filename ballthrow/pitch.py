@@ -14,7 +14,9 @@ from importlib import resources
 from pathlib import Path
 from typing import Any
 
+from . import air
 from .errors import InputError, UnknownNameError
+from .spin import spin_vector
 from .units import to_si, vector_to_si
 
 MAX_DURATION = 600.0  # s: longer runs are almost surely a typo
@@ -23,12 +25,14 @@ MIN_TIMESTEP, MAX_TIMESTEP = 1e-6, 1.0  # s
 
 SCENES = ("field", "free")
 INTEGRATORS = ("RK4", "Euler", "implicit", "implicitfast")
-MODELS = ("paper", "statcast")
+MODELS = ("paper", "statcast", "baseball")
+LIFT_MODELS = ("nathan", "sawicki", "constant", "cross")
 NOISE_SCALINGS = ("wiener", "paper")
 
 
 def _q(default: Any, unit: str, doc: str, check: str | None = None, kind: str = "scalar") -> Any:
-    """A quantity field: ``kind`` is scalar or vector; ``check`` positive or nonnegative."""
+    """A quantity field: ``kind`` is scalar or vector; ``check`` positive, nonnegative or
+    fraction (0..1)."""
     return field(default=default, metadata={"unit": unit, "doc": doc, "check": check, "kind": kind})
 
 
@@ -58,6 +62,23 @@ class Release:
     spin: tuple[float, float, float] = _q(
         (-240.855, 0.0, 0.0), "rad/s", "world-frame angular velocity at release", kind="vector"
     )
+    spin_rate: float | None = _q(
+        None, "rad/s", "instead of spin: total spin rate (then spin follows from rate, axis, active)", "nonnegative"
+    )
+    spin_axis: float | None = _q(None, "deg", "with spin_rate: Statcast spin axis, 180 = backspin (default 180)")
+    active_spin: float | None = _q(
+        None, "", "with spin_rate: transverse fraction, the rest gyro along v (default 1)", "fraction"
+    )
+
+    def __post_init__(self) -> None:
+        if self.spin_rate is None:
+            for key in ("spin_axis", "active_spin"):
+                if getattr(self, key) is not None:
+                    raise InputError(f"release.{key}: only means something with release.spin_rate, which is not given")
+            return
+        axis = 180.0 if self.spin_axis is None else self.spin_axis
+        active = 1.0 if self.active_spin is None else self.active_spin
+        object.__setattr__(self, "spin", spin_vector(self.spin_rate, axis, active, self.velocity))
 
 
 @dataclass(frozen=True)
@@ -75,6 +96,23 @@ class Model:
         "statcast model: the fit's constant total acceleration (gravity included)",
         kind="vector",
     )
+    # the baseball model (see docs/baseball-model.md)
+    air_density: float | None = _q(
+        None, "kg/m^3", "baseball: air density (default: from the weather below)", "positive"
+    )
+    temperature: float = _q(air.STANDARD_TEMPERATURE, "K", "baseball: air temperature (e.g. '70 degF')", "positive")
+    pressure: float = _q(
+        air.SEA_LEVEL_PRESSURE, "Pa", "baseball: barometric pressure at sea level ('29.92 inHg')", "positive"
+    )
+    elevation: float = _q(0.0, "m", "baseball: elevation of the ballpark (e.g. '5200 ft')")
+    humidity: float = _q(air.STANDARD_HUMIDITY, "", "baseball: relative humidity (0.5 or '50 %')", "fraction")
+    drag_coefficient: float | None = _q(None, "", "baseball: constant C_D (default: Nathan's curve)", "nonnegative")
+    lift_coefficient: float | None = _q(
+        None, "", "baseball: constant C_L (default: the lift_model curve)", "nonnegative"
+    )
+    lift_model: str = _choice("nathan", LIFT_MODELS, "baseball: C_L(S) curve; constant needs lift_coefficient")
+    spin_decay_time: float = _q(25.0, "s", "baseball: spin decay time constant tau", "positive")
+    wind: tuple[float, float, float] = _q((0.0, 0.0, 0.0), "m/s", "baseball: constant wind velocity", kind="vector")
 
 
 @dataclass(frozen=True)
@@ -138,6 +176,8 @@ def _parse_field(f: dataclasses.Field, value: Any, key: str) -> Any:
         raise InputError(f"{key}: must be positive, got {value!r}")
     if check == "nonnegative" and x < 0:
         raise InputError(f"{key}: must be zero or positive, got {value!r}")
+    if check == "fraction" and not 0 <= x <= 1:
+        raise InputError(f"{key}: must be a fraction between 0 and 1 (e.g. 0.5 or '50 %'), got {value!r}")
     return x
 
 
@@ -163,6 +203,12 @@ def _validate(p: Pitch) -> Pitch:
         raise InputError(f"sim.duration / sim.timestep: {s.duration / s.timestep:.0f} steps is over {MAX_STEPS}")
     if p.zone.top <= p.zone.bottom:
         raise InputError(f"zone.top ({p.zone.top} m) must be above zone.bottom ({p.zone.bottom} m)")
+    m = p.model
+    if m.name == "baseball":
+        if m.lift_model == "constant" and m.lift_coefficient is None:
+            raise InputError("model.lift_model: 'constant' needs model.lift_coefficient (a number)")
+        if m.air_density is None:
+            air.density(m.temperature, m.pressure, m.elevation, m.humidity)  # checks the weather
     return p
 
 
@@ -174,6 +220,9 @@ def from_dict(raw: dict[str, Any], name: str = "pitch") -> Pitch:
     for key in TOP_LEVEL:
         if key in raw and not isinstance(raw[key], str):
             raise InputError(f"{key}: expected a string, got {raw[key]!r}")
+    release = raw.get("release")
+    if isinstance(release, dict) and "spin" in release and "spin_rate" in release:
+        raise InputError("release.spin and release.spin_rate: give the spin one way, not both")
     sections = {s: _parse_section(cls, raw.get(s, {}), s) for s, cls in SECTIONS.items()}
     return _validate(
         Pitch(
@@ -232,8 +281,14 @@ def parse_override(text: str) -> tuple[list[str], Any]:
     return path, parsed
 
 
+SPIN_KEYS = (("spin",), ("spin_rate", "spin_axis", "active_spin"))  # the two ways to give the spin
+
+
 def apply_overrides(raw: dict[str, Any], overrides: list[str]) -> dict[str, Any]:
+    """Apply ``--set`` overrides. Overriding the spin one way drops the file's spin given the
+    other way (``--set release.spin=...`` on a preset with ``spin_rate``), not another override's."""
     raw = {k: (dict(v) if isinstance(v, dict) else v) for k, v in raw.items()}
+    overridden: set[tuple[str, ...]] = set()
     for text in overrides:
         path, value = parse_override(text)
         if len(path) == 1:
@@ -243,6 +298,13 @@ def apply_overrides(raw: dict[str, Any], overrides: list[str]) -> dict[str, Any]
             if not isinstance(section, dict):
                 raise InputError(f"--set {text!r}: {path[0]} is not a section")
             section[path[1]] = value
+            overridden.add(tuple(path))
+            if path[0] == "release":
+                for mine, other in (SPIN_KEYS, SPIN_KEYS[::-1]):
+                    if path[1] in mine:
+                        for k in other:
+                            if ("release", k) not in overridden:
+                                section.pop(k, None)
         else:
             raise InputError(f"--set {text!r}: keys are 'section.key' or a top-level key")
     return raw
