@@ -19,6 +19,7 @@ from typing import Protocol
 
 import numpy as np
 
+from .aero import BaseballLaw
 from .errors import UnknownNameError
 from .pitch import MODELS, Pitch
 
@@ -90,6 +91,8 @@ def law_for(pitch: Pitch) -> ForceLaw:
         return PaperLaw(m.drag, m.magnus, m.spin_damping)
     if m.name == "statcast":
         return ConstantAccelerationLaw(pitch.ball.mass, m.acceleration, m.gravity)
+    if m.name == "baseball":
+        return BaseballLaw.for_pitch(pitch)
     raise UnknownNameError("force model", m.name, MODELS)
 
 
