@@ -49,6 +49,7 @@ def _setup_simulate(p: argparse.ArgumentParser) -> None:
 
 @command("simulate", _setup_simulate)
 def cmd_simulate(args: argparse.Namespace) -> int:
+    from .movement import attach
     from .outputs import check_writable
     from .simulate import simulate
 
@@ -56,6 +57,7 @@ def cmd_simulate(args: argparse.Namespace) -> int:
     if args.csv:
         check_writable(args.csv)
     traj = simulate(pitch)
+    attach(traj)  # release/plate speed, flight time, IVB, HB: one more run, without spin
     if args.csv:
         traj.to_csv(args.csv)
     if args.json:
@@ -74,9 +76,12 @@ def _setup_demo(p: argparse.ArgumentParser) -> None:
 @command("demo", _setup_demo)
 def cmd_demo(args: argparse.Namespace) -> int:
     """Simulate the default pitch (or the one given) and print its summary."""
+    from .movement import attach
     from .simulate import simulate
 
-    print(report.text(simulate(pitch_from(args))))
+    traj = simulate(pitch_from(args))
+    attach(traj)
+    print(report.text(traj))
     return 0
 
 
@@ -131,7 +136,7 @@ def cmd_presets(args: argparse.Namespace) -> int:
         print(resources.files("ballthrow.presets").joinpath(f"{args.show}.toml").read_text(encoding="utf-8"))
         return 0
     for name in preset_names():
-        print(f"{name:<14} {load_pitch(name).description}")
+        print(f"{name:<17} {load_pitch(name).description}")
     return 0
 
 

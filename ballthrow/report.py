@@ -40,4 +40,27 @@ def text(traj: Trajectory) -> str:
     ]
     for e in traj.events:
         lines.append(f"event      {e.kind:<13} t = {e.t:.4f} s at {_vec(np.array(e.position), 'm')}")
+    if traj.extras.get("movement"):
+        lines.append(movement_table(traj.extras["movement"]))
     return "\n".join(lines)
+
+
+def movement_table(m: dict[str, Any]) -> str:
+    """The Statcast-style numbers of :func:`ballthrow.movement.attach`, as a small table."""
+
+    def brk(x: float | None) -> str:
+        return "n/a (the spinless pitch does not reach the plate)" if x is None else f"{x:+7.1f} in"
+
+    axis = "-" if m["spin_axis_deg"] is None else f"{m['spin_axis_deg']:.0f} deg"
+    rows = [
+        ("release speed", f"{m['release_speed_mph']:7.1f} mph"),
+        ("plate speed", f"{m['plate_speed_mph']:7.1f} mph"),
+        ("flight time", f"{m['flight_time']:7.3f} s"),
+        ("induced vertical break", brk(m["induced_vertical_break_in"])),
+        ("horizontal break", brk(m["horizontal_break_in"])),
+        ("plate_x", f"{m['plate_x_ft']:+7.2f} ft  ({m['plate_x_in']:+6.1f} in)"),
+        ("plate_z", f"{m['plate_z_ft']:+7.2f} ft  ({m['plate_z_in']:+6.1f} in)"),
+        ("release spin", f"{m['spin_rate_rpm']:7.0f} rpm, axis {axis}, {100 * m['active_spin']:.0f}% active"),
+    ]
+    head = "movement   as Statcast reports it; breaks against the same pitch without spin"
+    return "\n".join([head] + [f"  {k:<24}{v}" for k, v in rows])
