@@ -49,6 +49,7 @@ def _setup_simulate(p: argparse.ArgumentParser) -> None:
 
 @command("simulate", _setup_simulate)
 def cmd_simulate(args: argparse.Namespace) -> int:
+    from .movement import attach
     from .outputs import check_writable
     from .simulate import simulate
 
@@ -56,6 +57,7 @@ def cmd_simulate(args: argparse.Namespace) -> int:
     if args.csv:
         check_writable(args.csv)
     traj = simulate(pitch)
+    attach(traj)  # release/plate speed, flight time, IVB, HB: one more run, without spin
     if args.csv:
         traj.to_csv(args.csv)
     if args.json:
@@ -93,6 +95,7 @@ def _setup_render(p: argparse.ArgumentParser) -> None:
 
 
 def _render(args: argparse.Namespace) -> tuple[object, list]:
+    from .movement import attach
     from .render import RenderOptions, render_pitch
     from .simulate import simulate
 
@@ -103,6 +106,7 @@ def _render(args: argparse.Namespace) -> tuple[object, list]:
     ).validated()  # fmt: skip
     out = args.out or f"renders/{pitch.name}.mp4"
     traj = simulate(pitch)
+    attach(traj)
     return traj, render_pitch(pitch, out, options, traj=traj)
 
 
@@ -240,7 +244,7 @@ def cmd_presets(args: argparse.Namespace) -> int:
         print(resources.files("ballthrow.presets").joinpath(f"{args.show}.toml").read_text(encoding="utf-8"))
         return 0
     for name in preset_names():
-        print(f"{name:<14} {load_pitch(name).description}")
+        print(f"{name:<17} {load_pitch(name).description}")
     return 0
 
 

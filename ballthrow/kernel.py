@@ -11,11 +11,12 @@ from __future__ import annotations
 import numba
 import numpy as np
 
-from . import forces, zone
+from . import aero, forces, zone
 
-_FORCES = (forces.paper_force, forces.constant_force)
+_FORCES = (forces.paper_force, forces.constant_force, aero.baseball_force)
 _paper = numba.njit(cache=True)(forces.paper_force)
 _constant = numba.njit(cache=True)(forces.constant_force)
+_baseball = numba.njit(cache=True)(aero.baseball_force)
 _prism = zone.prism_distance
 _step_min = zone.step_min_distance
 
@@ -36,6 +37,8 @@ def law_id(kernel: object) -> int:
 def _force(law: int, vx: float, vy: float, vz: float, wx: float, wy: float, wz: float, p: np.ndarray):  # noqa: ANN202
     if law == 0:
         return _paper(vx, vy, vz, wx, wy, wz, p)
+    if law == 2:
+        return _baseball(vx, vy, vz, wx, wy, wz, p)
     return _constant(vx, vy, vz, wx, wy, wz, p)
 
 

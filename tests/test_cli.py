@@ -49,7 +49,7 @@ def test_set_overrides_vector_with_unit(capsys):
         (["--set", "sim.integrator=Verlet"], "valid: Euler, RK4"),
         (["--set", "scene=moon"], "valid: field, free"),
         (["--set", "model.noise=3 m"], "model.noise"),
-        (["no-such-preset"], "valid: curveball"),
+        (["no-such-preset"], "valid: changeup, curveball"),
         (["missing.toml"], "cannot read"),
     ],
 )

@@ -43,6 +43,15 @@ def test_one_sample_equals_the_mujoco_path_in_the_field(integrator):
         assert ensemble.CALL_NAMES[int(row[9])] == tr.call.call
 
 
+@pytest.mark.parametrize("preset", ["four-seam", "curveball", "slider"])
+def test_one_sample_equals_the_mujoco_path_with_the_baseball_model(preset):
+    p = load_pitch(preset, ["model.noise=0.1 N", "model.wind=[2, -3, 0] m/s"])
+    row = ensemble.run_chunk(p, 1, ensemble.chunk_seeds(8, 1)[0])[0]
+    tr = simulate(p, seed=ensemble.chunk_seeds(8, 1)[0])
+    assert np.abs(row[1:4] - tr.position[-1]).max() < 1e-6
+    assert row[7] == pytest.approx(tr.plate.x, abs=1e-6) and row[8] == pytest.approx(tr.plate.z, abs=1e-6)
+
+
 @pytest.mark.parametrize("h", [1e-3, 1e-2])
 def test_ornstein_uhlenbeck_variance(h):
     m, rho, gamma, T, n = 0.145, 0.29, 0.2, 1.0, 20000

@@ -1,0 +1,153 @@
+"""ballthrow's speed figures, each a ratio against a baseline measured in the same run.
+
+    python benchmarks/run_all.py            # everything (about 2-3 minutes on 2 cores)
+    python benchmarks/run_all.py --quick    # smaller sizes
+    python benchmarks/run_all.py --only callback ensemble render
+
+1. callback: MuJoCo steps/s with ballthrow's passive callback vs bare mj_step, same model
+   and integrator (target: >= 40% of bare).
+2. ensemble: stochastic pitches/s of the ensemble engine (0.5 s flights, 1 ms steps, RK4,
+   noise on) on 1 and all cores vs the MuJoCo path's one-pitch-at-a-time loop (target:
+   >= 50,000/s), and the peak memory of N = 10^6 (target: a few GiB at most).
+3. render: frames/s of the whole render pipeline (simulate, trail, overlay, encoding) vs bare
+   Renderer.render() of the same scene and size (target: pipeline overhead < 25%).
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import resource
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+os.environ.setdefault("MUJOCO_GL", "egl")
+
+import mujoco  # noqa: E402
+import numpy as np  # noqa: E402
+
+from ballthrow import ensemble, load_pitch, simulate  # noqa: E402
+from ballthrow.callback import PassiveForces  # noqa: E402
+from ballthrow.forces import law_for  # noqa: E402
+from ballthrow.scene import compile_pitch  # noqa: E402
+from ballthrow.simulate import set_release  # noqa: E402
+
+# A stochastic pitch whose flight lasts about 0.5 s: 77 mph with the paper's Gaussian wind.
+BENCH_PITCH = ["release.velocity=[0, -77, 3.5] mph", "model.noise=0.15 N", "sim.timestep=1 ms"]
+
+
+def table(title: str, header: tuple[str, ...], rows: list[tuple]) -> None:
+    print(f"\n## {title}\n")
+    print("| " + " | ".join(header) + " |")
+    print("|" + "|".join("---" for _ in header) + "|")
+    for r in rows:
+        print("| " + " | ".join(str(x) for x in r) + " |")
+
+
+def steps_per_second(model: mujoco.MjModel, data: mujoco.MjData, n: int) -> float:
+    t0 = time.perf_counter()
+    for _ in range(n):
+        mujoco.mj_step(model, data)
+    return n / (time.perf_counter() - t0)
+
+
+def bench_callback(quick: bool) -> None:
+    n = 3000 if quick else 20000
+    rows = []
+    for scene in ("field", "free"):
+        for integrator in ("RK4", "Euler"):
+            p = load_pitch("fastball", [f"scene={scene}", f"sim.integrator={integrator}", "model.spin_damping=1e-6"])
+            model, ids = compile_pitch(p)
+            data = mujoco.MjData(model)
+            model.opt.gravity[:] = 0  # keep the ball in the air for the whole run
+            best_bare = best_cb = 0.0
+            for _ in range(3):
+                set_release(model, data, ids, p)
+                best_bare = max(best_bare, steps_per_second(model, data, n))
+                set_release(model, data, ids, p)
+                with PassiveForces(data, ids, law_for(p)):
+                    best_cb = max(best_cb, steps_per_second(model, data, n))
+            rows.append((scene, integrator, f"{best_bare:,.0f}", f"{best_cb:,.0f}", f"{best_cb / best_bare:.0%}"))
+    table("MuJoCo path: steps per second, callback vs bare mj_step (best of 3)",
+          ("scene", "integrator", "bare mj_step", "with callback", "ratio (target >= 40%)"), rows)  # fmt: skip
+
+
+def bench_ensemble(quick: bool) -> None:
+    p = load_pitch("wild-wind", BENCH_PITCH)
+    n_mj = 100 if quick else 300
+    t0 = time.perf_counter()
+    flights = [simulate(p, seed=i).t[-1] for i in range(n_mj)]
+    mj_rate = n_mj / (time.perf_counter() - t0)
+    n = 50_000 if quick else 200_000
+    rows = [("MuJoCo path, one pitch at a time", 1, n_mj, f"{mj_rate:,.0f}", "1.0x")]
+    for workers in (1, os.cpu_count() or 1):
+        list(ensemble.run(p, 2000, seed=0, workers=workers))  # warm the pool's compiled kernel
+        t0 = time.perf_counter()
+        s = ensemble.Summary()
+        for _, r in ensemble.run(p, n, seed=1, workers=workers):
+            s.add(r)
+        rate = n / (time.perf_counter() - t0)
+        rows.append((f"ensemble engine ({workers} process{'es' if workers > 1 else ''})", workers, n, f"{rate:,.0f}",
+                     f"{rate / mj_rate:,.0f}x"))  # fmt: skip
+    table(f"Stochastic pitches per second (mean flight {np.mean(flights):.3f} s, 1 ms steps, RK4; target >= 50,000/s)",
+          ("engine", "cores", "pitches", "pitches/s", "vs MuJoCo loop"), rows)  # fmt: skip
+    n_big = 200_000 if quick else 1_000_000
+    code = (
+        "import resource, sys; from ballthrow import ensemble, load_pitch; from ballthrow.cli import main;"
+        f"sys.exit(main(['ensemble', 'wild-wind', '-n', '{n_big}', '--csv', sys.argv[1]] + "
+        f"sum((['--set', s] for s in {BENCH_PITCH!r}), [])))"
+    )
+    with tempfile.TemporaryDirectory() as tmp:
+        t0 = time.perf_counter()
+        r = subprocess.run([sys.executable, "-c", code, str(Path(tmp) / "e.csv")], capture_output=True, text=True)
+        secs = time.perf_counter() - t0
+        size = (Path(tmp) / "e.csv").stat().st_size if r.returncode == 0 else 0
+    peak = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss / 1024**2  # KiB -> GiB
+    table("Memory: one ensemble run streamed to CSV",
+          ("pitches", "wall time", "peak RSS (largest process)", "CSV written"),
+          [(f"{n_big:,}", f"{secs:.1f} s", f"{peak:.2f} GiB", f"{size / 1024**2:.0f} MiB")])  # fmt: skip
+    if r.returncode:
+        print(r.stderr)
+
+
+def bench_render(quick: bool) -> None:
+    from ballthrow.render import FrameMaker, RenderOptions, frame_times, render_pitch
+
+    rows = []
+    size = (640, 360) if quick else (1280, 720)
+    for quality in ("draft", "high"):
+        opts = RenderOptions(size=size, quality=quality, hold=0.0)
+        p = load_pitch("fastball")
+        traj = simulate(p)
+        n = len(frame_times(traj, opts))
+        maker = FrameMaker(traj, "catcher", opts)
+        maker.frame(0.0)
+        t0 = time.perf_counter()
+        for _ in range(n):
+            maker.renderer.render()
+        bare = n / (time.perf_counter() - t0)
+        maker.close()
+        with tempfile.TemporaryDirectory() as tmp:
+            t0 = time.perf_counter()
+            render_pitch(p, Path(tmp) / "b.mp4", opts, progress=False)  # simulates too
+            pipe = n / (time.perf_counter() - t0)
+        rows.append((quality, f"{size[0]}x{size[1]}", n, f"{bare:.1f}", f"{pipe:.1f}", f"{bare / pipe - 1:.0%}"))
+    table("Rendering: frames per second, whole pipeline vs bare Renderer.render() (catcher camera)",
+          ("quality", "size", "frames", "bare render", "pipeline", "overhead (target < 25%)"), rows)  # fmt: skip
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--quick", action="store_true")
+    ap.add_argument("--only", nargs="*", default=["callback", "ensemble", "render"])
+    args = ap.parse_args()
+    print(f"# ballthrow benchmarks ({os.cpu_count()} cores, mujoco {mujoco.__version__}, MUJOCO_GL={os.environ['MUJOCO_GL']})")
+    for name in args.only:
+        {"callback": bench_callback, "ensemble": bench_ensemble, "render": bench_render}[name](args.quick)
+
+
+if __name__ == "__main__":
+    main()
