@@ -26,7 +26,7 @@ def command(name: str, setup: Callable[[argparse.ArgumentParser], None]) -> Call
 
 
 def add_pitch_args(p: argparse.ArgumentParser) -> None:
-    p.add_argument("pitch", nargs="?", default=None, help="pitch file (.toml) or preset name (default: fastball)")
+    p.add_argument("pitch", nargs="?", default=None, help="pitch file (.toml) or preset name (default: four-seam)")
     p.add_argument(
         "--set",
         dest="overrides",

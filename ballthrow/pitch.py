@@ -255,7 +255,7 @@ def from_dict(raw: dict[str, Any], name: str = "pitch") -> Pitch:
 # Files, presets and overrides
 
 PRESET_PACKAGE = "ballthrow.presets"
-DEFAULT_PRESET = "fastball"
+DEFAULT_PRESET = "four-seam"
 
 
 def preset_names() -> list[str]:

@@ -203,6 +203,7 @@ class FrameMaker:
                 g, mujoco.mjtGeom.mjGEOM_CAPSULE, np.zeros(3), np.zeros(3), np.eye(3).ravel(), TRAIL_RGBA
             )
             mujoco.mjv_connector(g, mujoco.mjtGeom.mjGEOM_CAPSULE, self._trail_width, a, b)
+            g.castshadow = False  # a drawing aid, not an object: no shadow on the field
             scene.ngeom += 1
 
 

@@ -40,6 +40,18 @@ def text(traj: Trajectory) -> str:
     ]
     for e in traj.events:
         lines.append(f"event      {e.kind:<13} t = {e.t:.4f} s at {_vec(np.array(e.position), 'm')}")
+    if traj.plate is not None:
+        pl = traj.plate
+        lines.append(
+            f"plate      x {pl.x * M_TO_IN:+.1f} in ({pl.x * M_TO_FT:+.2f} ft), z {pl.z * M_TO_IN:.1f} in "
+            f"({pl.z * M_TO_FT:.2f} ft), {pl.speed * MPS_TO_MPH:.1f} mph at t = {pl.t:.4f} s"
+        )
+    if traj.call is not None:
+        z = p.zone
+        lines.append(
+            f"call       {(traj.call.call or 'none').upper()}: {traj.call.reason} "
+            f"(zone {z.bottom * M_TO_FT:.2f} .. {z.top * M_TO_FT:.2f} ft)"
+        )
     if traj.extras.get("movement"):
         lines.append(movement_table(traj.extras["movement"]))
     return "\n".join(lines)

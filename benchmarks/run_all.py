@@ -144,7 +144,9 @@ def main() -> None:
     ap.add_argument("--quick", action="store_true")
     ap.add_argument("--only", nargs="*", default=["callback", "ensemble", "render"])
     args = ap.parse_args()
-    print(f"# ballthrow benchmarks ({os.cpu_count()} cores, mujoco {mujoco.__version__}, MUJOCO_GL={os.environ['MUJOCO_GL']})")
+    print(
+        f"# ballthrow benchmarks ({os.cpu_count()} cores, mujoco {mujoco.__version__}, MUJOCO_GL={os.environ['MUJOCO_GL']})"
+    )
     for name in args.only:
         {"callback": bench_callback, "ensemble": bench_ensemble, "render": bench_render}[name](args.quick)
 
