@@ -1,9 +1,8 @@
 """ballthrow: thrown balls in MuJoCo, after Tachibana & Kawai's "Ball Throw Simulation in Game"."""
 
-import os
+from . import gl
 
-# Headless rendering: MuJoCo picks its OpenGL backend when it is first imported.
-os.environ.setdefault("MUJOCO_GL", "egl")
+gl.choose()  # before anything imports mujoco: it reads MUJOCO_GL once, at import
 
 from .errors import BallthrowError, InputError, RenderError, UnknownNameError
 from .pitch import Pitch, load_pitch, preset_names

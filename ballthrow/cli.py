@@ -8,7 +8,7 @@ import sys
 from collections.abc import Callable, Sequence
 
 from . import report
-from .errors import BallthrowError, InputError
+from .errors import BallthrowError, InputError, RenderError
 from .pitch import load_pitch, preset_names, read_raw, schema
 
 EXIT_USAGE = 2
@@ -258,16 +258,42 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
+def _osmesa_retry(argv: Sequence[str] | None) -> int | None:
+    """EGL failed and the user did not choose a backend: run again with OSMesa if it exists."""
+    import ctypes.util
+    import os
+    import subprocess
+
+    from . import gl
+
+    if not gl.defaulted or os.environ.get("MUJOCO_GL") != "egl" or not ctypes.util.find_library("OSMesa"):
+        return None
+    env = {**os.environ, "MUJOCO_GL": "osmesa"}
+    args = list(sys.argv[1:] if argv is None else argv)
+    return subprocess.run([sys.executable, "-m", "ballthrow.cli", *args], env=env).returncode
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
     try:
         return args.func(args)
+    except RenderError as e:
+        retried = _osmesa_retry(argv)
+        if retried is not None:
+            return retried
+        print(f"ballthrow: error: {e}", file=sys.stderr)
+        return EXIT_USAGE
     except BallthrowError as e:
         print(f"ballthrow: error: {e}", file=sys.stderr)
         return EXIT_USAGE
     except KeyboardInterrupt:
         print("ballthrow: interrupted", file=sys.stderr)
         return 130
+    except BrokenPipeError:  # e.g. `ballthrow simulate | head`
+        import os
+
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        return 0
 
 
 if __name__ == "__main__":

@@ -4,7 +4,6 @@ frames streamed to ffmpeg (mediapy.VideoWriter) and renamed into place only when
 from __future__ import annotations
 
 import math
-import os
 import sys
 from collections.abc import Iterator
 from dataclasses import dataclass
@@ -13,7 +12,7 @@ from pathlib import Path
 import mujoco
 import numpy as np
 
-from . import overlay
+from . import gl, overlay
 from .errors import InputError, RenderError, UnknownNameError
 from .outputs import atomic_path, check_writable
 from .pitch import Pitch
@@ -142,14 +141,13 @@ class FrameMaker:
         self.camera = camera
         self.data = mujoco.MjData(self.model)
         w, h = options.size
+        if gl.missing or not hasattr(mujoco, "Renderer"):
+            raise RenderError(gl.problem())
         try:
             self.renderer = mujoco.Renderer(self.model, height=h, width=w)
-        except Exception as e:  # no GL context: EGL/OSMesa missing
-            raise RenderError(
-                f"offscreen rendering with MUJOCO_GL={os.environ.get('MUJOCO_GL', '')} failed ({e.__class__.__name__}: "
-                f"{str(e).splitlines()[0] if str(e) else ''}); install Mesa's EGL (apt-get install libegl1 libgl1-mesa-dri) "
-                "or OSMesa (apt-get install libosmesa6) and set MUJOCO_GL=osmesa"
-            ) from None
+        except Exception as e:  # the library is there but makes no context
+            first = str(e).splitlines()[0] if str(e) else ""
+            raise RenderError(f"{gl.problem()} ({e.__class__.__name__}: {first})") from None
         if options.quality == "draft":
             self.renderer.scene.flags[mujoco.mjtRndFlag.mjRND_SHADOW] = False
             self.renderer.scene.flags[mujoco.mjtRndFlag.mjRND_REFLECTION] = False

@@ -138,3 +138,23 @@ def test_side_by_side_layout_and_cli_errors(tmp_path, capsys):
     assert "dugout" in err and "catcher" in err and "ball_track" in err
     assert main(["render", "fastball", "--size", "333x201", "--out", str(tmp_path / "z.mp4")]) == 2
     assert not (tmp_path / "y.mp4").exists() and not (tmp_path / "z.mp4").exists()
+
+
+@pytest.mark.skipif(
+    __import__("ctypes.util").util.find_library("OSMesa") is not None,
+    reason="OSMesa is installed here, so MUJOCO_GL=osmesa would render instead of failing",
+)
+def test_missing_gl_backend_is_a_one_line_error(tmp_path):
+    import os
+    import subprocess
+    import sys
+
+    env = {**os.environ, "MUJOCO_GL": "osmesa"}
+    out = tmp_path / "v.mp4"
+    r = subprocess.run([sys.executable, "-m", "ballthrow.cli", "render", "--out", str(out)], env=env,
+                       capture_output=True, text=True)  # fmt: skip
+    assert r.returncode == 2
+    assert r.stderr.count("\n") == 1 and "apt-get install libosmesa6" in r.stderr and "Traceback" not in r.stderr
+    assert not out.exists()
+    ok = subprocess.run([sys.executable, "-m", "ballthrow.cli", "simulate", "--json"], env=env, capture_output=True)
+    assert ok.returncode == 0  # everything but rendering still works
