@@ -183,6 +183,38 @@ def cmd_presets(args: argparse.Namespace) -> int:
     return 0
 
 
+# --- plots and the paper's section 8 -----------------------------------------------------------
+
+
+def _formats(args: argparse.Namespace) -> tuple[str, ...]:
+    return ("png", "svg") if args.svg else ("png",)
+
+
+def _setup_plot(p: argparse.ArgumentParser) -> None:
+    add_pitch_args(p)
+    p.add_argument("--out", default="renders", metavar="DIR", help="directory for <pitch>-<kind>.png (default renders)")
+    p.add_argument("--kind", default="all", help="time, projections, zone (field scene) or all (default)")
+    p.add_argument("--svg", action="store_true", help="write SVG beside each PNG")
+    p.add_argument("--dpi", type=int, default=100, help="PNG resolution (default 100)")
+
+
+@command("plot", _setup_plot)
+def cmd_plot(args: argparse.Namespace) -> int:
+    """Plot a pitch: time curves, projections (equal scales) and the catcher's zone chart."""
+    from . import plots
+    from .simulate import simulate
+
+    if not 10 <= args.dpi <= 600:
+        raise InputError(f"--dpi: {args.dpi} is outside 10 .. 600")
+    pitch = pitch_from(args)
+    plots.kinds_for(args.kind, pitch)  # validate before simulating
+    if args.kind == "zone" and pitch.scene != "field":
+        raise InputError(f"--kind zone: the zone chart needs the field scene; {pitch.name!r} is in free space")
+    for path in plots.plot_pitch(simulate(pitch), args.out, args.kind, _formats(args), args.dpi):
+        print(f"wrote {path}")
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="ballthrow", description="Thrown-ball simulator on MuJoCo.")
     sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")

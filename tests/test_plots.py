@@ -1,0 +1,120 @@
+"""Plots (time curves, projections, zone chart) and the paper's section-8 reproduction."""
+
+import dataclasses
+
+import numpy as np
+import pytest
+from PIL import Image
+
+from ballthrow import InputError, load_pitch, simulate
+from ballthrow.cli import main
+from ballthrow.plots import PLANES, SIZES, plot_pitch, projections, save, time_curves, zone_chart
+
+
+@pytest.fixture(scope="module")
+def fastball():
+    return simulate(load_pitch("fastball"))
+
+
+@pytest.fixture(scope="module")
+def fig13():
+    return simulate(load_pitch("paper-fig13"))
+
+
+def line(ax, gid):
+    (found,) = [ln for ln in ax.get_lines() if ln.get_gid() == gid]
+    return found
+
+
+def axes_by_label(fig):
+    return {ax.get_label(): ax for ax in fig.axes}
+
+
+@pytest.mark.parametrize("kind", ["time", "projections", "zone"])
+def test_each_kind_writes_a_png_of_the_expected_size(tmp_path, fastball, kind):
+    (path,) = plot_pitch(fastball, tmp_path, kind, dpi=50)
+    assert path == tmp_path / f"fastball-{kind}.png"
+    w, h = SIZES[kind]
+    with Image.open(path) as im:
+        assert im.format == "PNG" and im.size == (round(w * 50), round(h * 50))
+        pixels = np.asarray(im.convert("L"))
+    assert pixels.std() > 5  # something is drawn
+    assert sorted(p.name for p in tmp_path.iterdir()) == [path.name]  # no temporaries left
+
+
+def test_projection_lines_are_the_trajectory(fig13):
+    fig = projections(fig13)
+    axes = axes_by_label(fig)
+    for plane, (i, j) in PLANES.items():
+        ax = axes[plane]
+        traj = line(ax, "trajectory")
+        np.testing.assert_array_equal(traj.get_xdata(), fig13.position[:, i])
+        np.testing.assert_array_equal(traj.get_ydata(), fig13.position[:, j])
+        np.testing.assert_array_equal(line(ax, "release").get_xydata()[0], fig13.position[0, [i, j]])
+        np.testing.assert_array_equal(line(ax, "end").get_xydata()[0], fig13.position[-1, [i, j]])
+        assert ax.get_aspect() == 1.0  # equal scales
+    assert axes["y-x"].get_xlabel() == "y [m]" and axes["y-x"].get_ylabel() == "x [m]"
+
+
+def test_field_projection_draws_plate_and_mound(fastball):
+    axes = axes_by_label(projections(fastball))
+    labels = {p.get_label() for p in axes["y-x"].patches}
+    assert {"mound", "rubber", "home plate"} <= labels
+    plate = next(p for p in axes["y-x"].patches if p.get_label() == "home plate")
+    assert plate.get_xy()[:, 0].max() == pytest.approx(17 * 0.0254)  # y of the front edge
+
+
+def test_time_curves_data_and_units(fig13):
+    fig = time_curves(fig13)
+    axes = axes_by_label(fig)
+    for c, comp in enumerate("xyz"):
+        for key, data in ((f"{comp} [m]", fig13.position), (f"v_{comp} [m/s]", fig13.velocity),
+                          (f"ω_{comp} [rad/s]", fig13.spin)):  # fmt: skip
+            ln = line(axes[key], "trajectory")
+            np.testing.assert_array_equal(ln.get_xdata(), fig13.t)
+            np.testing.assert_array_equal(ln.get_ydata(), data[:, c])
+    assert axes["z [m]"].get_ylabel() == "$z$ [m]"
+
+
+def test_ensemble_overlays_every_realisation():
+    pitch = load_pitch("paper-fig15")
+    runs = [simulate(pitch, seed=s) for s in range(3)]
+    ref = simulate(pitch.replace(model=dataclasses.replace(pitch.model, noise=0.0)))
+    for fig in (time_curves(ref, runs), projections(ref, runs)):
+        axes = axes_by_label(fig)
+        ax = axes["x [m]"] if "x [m]" in axes else axes["y-x"]
+        for n, run in enumerate(runs):
+            np.testing.assert_array_equal(line(ax, f"ensemble-{n}").get_ydata(), run.position[:, 0])
+        assert not np.any(line(ax, "trajectory").get_ydata())  # noiseless: x stays 0
+    ends = line(axes_by_label(projections(ref, runs))["end spread"], "end-points").get_xydata()
+    np.testing.assert_allclose(ends, [r.position[-1, [0, 2]] - ref.position[-1, [0, 2]] for r in runs])
+
+
+def test_zone_chart_marks_the_crossing_and_the_call(fastball):
+    fig = zone_chart(fastball)
+    (ax,) = [a for a in fig.axes if a.get_label() == "zone"]
+    assert line(ax, "crossing").get_xydata()[0] == pytest.approx([fastball.plate.x, fastball.plate.z])
+    assert fastball.call.call.upper() in ax.get_title()
+    with pytest.raises(InputError, match="field scene"):
+        zone_chart(simulate(load_pitch("paper-fig13")))
+
+
+def test_svg_and_atomic_save(tmp_path, fig13):
+    paths = save(time_curves(fig13), tmp_path / "t", ("png", "svg"), dpi=30)
+    assert [p.name for p in paths] == ["t.png", "t.svg"]
+    assert paths[1].read_text().lstrip().startswith("<?xml")
+    with pytest.raises(InputError, match="image format"):
+        save(time_curves(fig13), tmp_path / "t", ("gif",))
+
+
+def test_cli_plot(tmp_path, capsys):
+    assert main(["plot", "paper-fig14", "--out", str(tmp_path), "--svg", "--dpi", "30"]) == 0
+    out = capsys.readouterr().out.split()
+    names = sorted(p.name for p in tmp_path.iterdir())
+    assert names == ["paper-fig14-projections.png", "paper-fig14-projections.svg", "paper-fig14-time.png",
+                     "paper-fig14-time.svg"]  # fmt: skip
+    assert all(str(tmp_path / n) in out for n in names)
+    assert main(["plot", "paper-fig13", "--kind", "zone", "--out", str(tmp_path)]) == 2
+    assert "field scene" in capsys.readouterr().err
+    assert main(["plot", "fastball", "--kind", "nope", "--out", str(tmp_path)]) == 2
+    assert "unknown plot kind 'nope'" in capsys.readouterr().err
