@@ -99,11 +99,23 @@ def time_curves(traj: Trajectory, ensemble: Sequence[Trajectory] = (), label: st
             ax.grid(alpha=0.3)
             if r == 2:
                 ax.set_xlabel("t [s]")
+        _flat_panels(axes[r], [data] + [getattr(o, attr) for o in ensemble])
     handles, labels = axes[0, 0].get_legend_handles_labels()
     if ensemble:
         fig.legend(handles[-1:] + handles[:-1], labels[-1:] + labels[:-1], loc="outside right upper", fontsize=8)
     fig.suptitle(_title(traj, "time curves"), fontsize=10)
     return fig
+
+
+def _flat_panels(row: Sequence, series: Sequence[np.ndarray], rel: float = 1e-9) -> None:
+    """A component that stays constant to rounding (e.g. a spin component of 1e-12 rad/s
+    against 20 rad/s) gets limits of +-5% of its row's scale instead of a blown-up wiggle."""
+    scale = max(float(np.abs(s).max()) for s in series) or 1.0
+    for c, ax in enumerate(row):
+        column = np.concatenate([s[:, c] for s in series])
+        if np.ptp(column) <= rel * scale:
+            mid = float(column.mean())
+            ax.set_ylim(mid - 0.05 * scale, mid + 0.05 * scale)
 
 
 def _frame(ax, points: np.ndarray, margin: float = 0.06) -> None:  # noqa: ANN001
@@ -172,7 +184,7 @@ def projections(traj: Trajectory, ensemble: Sequence[Trajectory] = (), end_point
             keep += _draw_field(ax, plane, field, traj.pitch)
         for n, other in enumerate(ensemble):
             ax.plot(other.position[:, i], other.position[:, j], lw=0.8, alpha=0.7, color=f"C{n % 10}",
-                    gid=f"ensemble-{n}")  # fmt: skip
+                    gid=f"ensemble-{n}", label="seeded realisations" if n == 0 else None)  # fmt: skip
         p = traj.position
         ax.plot(p[:, i], p[:, j], color=ref_colour, lw=1.8, gid="trajectory", label="noiseless" if ensemble else "path")
         ax.plot(p[0, i], p[0, j], "o", ms=7, mfc="#2ca02c", mec="k", gid="release", label="release", zorder=5)
@@ -254,16 +266,6 @@ def zone_chart(traj: Trajectory) -> Figure:
     return fig
 
 
-def figure(kind: str, traj: Trajectory, **kw: object) -> Figure:
-    if kind == "time":
-        return time_curves(traj, **kw)  # type: ignore[arg-type]
-    if kind == "projections":
-        return projections(traj, **kw)  # type: ignore[arg-type]
-    if kind == "zone":
-        return zone_chart(traj)
-    raise UnknownNameError("plot kind", kind, KINDS)
-
-
 def save(fig: Figure, stem: str | Path, formats: Sequence[str] = ("png",), dpi: int = 100) -> list[Path]:
     """Write ``stem.<format>`` for each format, each atomically; returns the paths."""
     paths = []
@@ -292,5 +294,6 @@ def plot_pitch(traj: Trajectory, out_dir: str | Path, kind: str = "all", formats
     """Draw and save the requested kinds as ``<out_dir>/<pitch>-<kind>.<format>``."""
     paths: list[Path] = []
     for k in kinds_for(kind, traj.pitch):
-        paths += save(figure(k, traj), Path(out_dir) / f"{traj.pitch.name}-{k}", formats, dpi)
+        fig = {"time": time_curves, "projections": projections, "zone": zone_chart}[k](traj)
+        paths += save(fig, Path(out_dir) / f"{traj.pitch.name}-{k}", formats, dpi)
     return paths

@@ -118,3 +118,57 @@ def test_cli_plot(tmp_path, capsys):
     assert "field scene" in capsys.readouterr().err
     assert main(["plot", "fastball", "--kind", "nope", "--out", str(tmp_path)]) == 2
     assert "unknown plot kind 'nope'" in capsys.readouterr().err
+
+
+# --- the paper's section 8 ---------------------------------------------------------------------
+
+
+def test_exact_x_spread_matches_the_simulated_one():
+    from ballthrow.paper import exact_x_std, spread
+
+    assert exact_x_std(0.03, 0.1, 0.1, 100, "paper") == pytest.approx(1.7320, abs=1e-4)
+    assert exact_x_std(0.03, 0.1, 0.01, 1000, "wiener") == pytest.approx(0.3 * np.sqrt(1000 / 3), rel=1e-5)
+    # the paper's spread goes like sqrt(h), the Wiener one does not depend on h
+    assert exact_x_std(0.03, 0.1, 0.5, 20, "paper") / exact_x_std(0.03, 0.1, 0.1, 100, "paper") == pytest.approx(
+        np.sqrt(5), rel=0.01
+    )
+    assert exact_x_std(0.03, 0.1, 0.5, 20, "wiener") == pytest.approx(0.3 * np.sqrt(1000 / 3), rel=0.01)
+    pitch = load_pitch("paper-fig15")
+    runs = 200
+    for k, scaling in ((20, "paper"), (50, "wiener")):
+        s = spread(15, pitch, k, scaling, runs)
+        assert s.std[0] == pytest.approx(s.x_exact, rel=4 / np.sqrt(2 * runs))  # 4 sigma of the std estimate
+        assert s.ends.shape == (runs, 3) and s.timestep == pytest.approx(10 / k)
+
+
+def test_cli_paper_small(tmp_path, capsys):
+    import imageio_ffmpeg
+
+    out = tmp_path / "paper"
+    args = ["paper", "--out", str(out), "--runs", "6", "--overlay", "2", "--size", "160x90", "--fps", "10",
+            "--slowmo", "0.1", "--quality", "draft", "--hold", "0", "--dpi", "30"]  # fmt: skip
+    assert main(args) == 0
+    printed = [line.removeprefix("wrote ") for line in capsys.readouterr().out.splitlines()]
+    expected = [f"fig{f}{kind}" for f in (13, 14, 15, 16) for kind in ("-time.png", "-projections.png", ".mp4")]
+    assert [p.rsplit("/", 1)[1] for p in printed] == [*expected, "report.md"]
+    assert sorted(p.name for p in out.iterdir()) == sorted([*expected, "report.md"])  # no temporaries
+    with Image.open(out / "fig13-time.png") as im:
+        assert im.size == (360, 240)
+    with Image.open(out / "fig16-projections.png") as im:
+        assert im.size == (15 * 30, 7 * 30)  # the ensemble layout: a fourth panel
+    frames, secs = imageio_ffmpeg.count_frames_and_secs(str(out / "fig14.mp4"))
+    assert frames == 11  # 10 s at 0.1 x slow motion, 10 fps, no hold
+    report = (out / "report.md").read_text(encoding="utf-8")
+    for needle in ("## Parameters", "| γ, fig. 15 | 3,000 g·cm²/s | 3,000 dyn (g·cm/s²) | 0.03 N |",
+                   "### Fig. 13", "**Disagrees.**", "## Steps: K = 20 versus K = 100", "| 16 | 0.1 N | wiener | 1,000 |",
+                   "## Where we disagree with the paper", "![fig. 15: fig15-projections.png](fig15-projections.png)"):  # fmt: skip
+        assert needle in report
+    assert "nan" not in report and "preset differs" not in report
+
+
+def test_cli_paper_rejects_bad_options(tmp_path, capsys):
+    assert main(["paper", "--out", str(tmp_path), "--runs", "1"]) == 2
+    assert "--runs" in capsys.readouterr().err
+    assert main(["paper", "--out", str(tmp_path), "--fps", "0"]) == 2
+    assert "--fps" in capsys.readouterr().err
+    assert list(tmp_path.iterdir()) == []
