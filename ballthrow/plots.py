@@ -252,8 +252,10 @@ def zone_chart(traj: Trajectory) -> Figure:
         )
         ax.plot([c.x], [c.z], "+", color="k", ms=8, gid="crossing", zorder=5)
         keep += [[c.x - 2 * r, c.z - 2 * r], [c.x + 2 * r, c.z + 2 * r]]
-        ax.text(0.02, 0.02, f"at the front of the plate: x = {c.x * M_TO_IN:+.1f} in, z = {c.z * M_TO_IN:.1f} in\n"
-                f"t = {c.t:.3f} s, {c.speed * MPS_TO_MPH:.1f} mph", transform=ax.transAxes, fontsize=8, va="bottom")  # fmt: skip
+        x_in, z_in = round(c.x * M_TO_IN, 1) + 0.0, round(c.z * M_TO_IN, 1) + 0.0  # + 0.0: no "-0.0"
+        ax.text(0.02, 0.98, f"at the front of the plate: x = {x_in:+.1f} in, z = {z_in:.1f} in\n"
+                f"t = {c.t:.3f} s, {c.speed * MPS_TO_MPH:.1f} mph", transform=ax.transAxes, fontsize=8, va="top",
+                bbox={"fc": "white", "ec": "0.7", "alpha": 0.85})  # fmt: skip
     head = (call or "no call").upper()
     reason = traj.call.reason if traj.call is not None else ""
     ax.set_title(f"{p.name}: {head}\n{reason}", color=colour, fontsize=11, fontweight="bold")
@@ -261,7 +263,7 @@ def zone_chart(traj: Trajectory) -> Figure:
     ax.set_ylabel("z [m]")
     ax.secondary_xaxis("top", functions=(lambda m: m * M_TO_IN, lambda i: i / M_TO_IN)).set_xlabel("x [in]")
     ax.secondary_yaxis("right", functions=(lambda m: m * M_TO_IN, lambda i: i / M_TO_IN)).set_ylabel("z [in]")
-    ax.legend(loc="upper right", fontsize=7)
+    ax.legend(loc="best", fontsize=7)
     _frame(ax, np.array(keep, dtype=float), margin=0.02)
     return fig
 
