@@ -4,10 +4,10 @@ from . import gl
 
 gl.choose()  # before anything imports mujoco: it reads MUJOCO_GL once, at import
 
-from .errors import BallthrowError, InputError, RenderError, UnknownNameError
-from .pitch import Pitch, load_pitch, preset_names
-from .simulate import simulate
-from .trajectory import Event, Trajectory
+from .errors import BallthrowError, InputError, RenderError, UnknownNameError  # noqa: E402
+from .pitch import Pitch, load_pitch, preset_names  # noqa: E402
+from .simulate import simulate  # noqa: E402
+from .trajectory import Event, Trajectory  # noqa: E402
 
 __all__ = [
     "BallthrowError",

@@ -111,8 +111,11 @@ def simulate(
             # sub-stages, and a long step can dip into the ground and bounce out between two
             # recorded states): state k is down, or state k-1's ballistic path reached z = r.
             if field_scene and (pos[k, 2] <= radius or pos[k - 1, 2] + vel[k - 1, 2] * h - half_g_h2 <= radius):
-                events.append(_touchdown(t, pos, vel, k, radius, h, pitch.model.gravity))
-                if stop_at_events:
+                touch, v_touch = _touchdown(t, pos, vel, k, radius, h, pitch.model.gravity)
+                events.append(touch)
+                if stop_at_events:  # state k may already carry the bounce: end on the touchdown itself
+                    t[k], pos[k], vel[k] = touch.t, touch.position, v_touch
+                    quat[k], bspin[k] = quat[k - 1], bspin[k - 1]
                     break
             if field_scene and data.ncon and _touching(data, ids) not in (-1, ids.ground_geom):
                 events.append(Event("ground", float(t[k]), tuple(pos[k].tolist())))  # the mound
@@ -153,12 +156,14 @@ def _touching(data: mujoco.MjData, ids: Ids) -> int:
     return -1
 
 
-def _touchdown(t: np.ndarray, pos: np.ndarray, vel: np.ndarray, k: int, r: float, h: float, g: float) -> Event:
-    """The ``ground`` event in step k-1 -> k: when the centre came down to z = r. State k may
-    already carry the bounce, so the touchdown is extrapolated from state k-1 with its
-    acceleration (from the step before it; gravity alone at the release)."""
+def _touchdown(
+    t: np.ndarray, pos: np.ndarray, vel: np.ndarray, k: int, r: float, h: float, g: float
+) -> tuple[Event, np.ndarray]:
+    """The ``ground`` event in step k-1 -> k, when the centre came down to z = r, and the
+    velocity then. State k may already carry the bounce, so the touchdown is extrapolated from
+    state k-1 with its acceleration (from the step before it; gravity alone at the release)."""
     if k == 0 or pos[k - 1, 2] <= r:
-        return Event("ground", float(t[k]), tuple(pos[k].tolist()))
+        return Event("ground", float(t[k]), tuple(pos[k].tolist())), vel[k].copy()
     acc = (vel[k - 1] - vel[k - 2]) / h if k >= 2 else np.array([0.0, 0.0, -g])
     z, vz, az = pos[k - 1, 2] - r, vel[k - 1, 2], acc[2]  # z + vz tau + az tau^2 / 2 = 0
     if abs(az) < 1e-12:
@@ -170,4 +175,4 @@ def _touchdown(t: np.ndarray, pos: np.ndarray, vel: np.ndarray, k: int, r: float
             tau = (-vz + np.sqrt(disc)) / az
     tau = float(min(max(tau, 0.0), h))
     p = pos[k - 1] + vel[k - 1] * tau + 0.5 * acc * tau * tau
-    return Event("ground", float(t[k - 1] + tau), tuple(p.tolist()))
+    return Event("ground", float(t[k - 1] + tau), tuple(p.tolist())), vel[k - 1] + acc * tau
