@@ -21,12 +21,13 @@ import numpy as np
 from . import kernel
 from .forces import law_for, noise_force_std
 from .pitch import Pitch
+from .simulate import rng_for
 from .stats import Moments, wilson_interval
 from .zone import PLATE_FRONT_Y, hermite, hermite_crossing
 
 COLUMNS = ("sample", "t_end", "x", "y", "z", "vx", "vy", "vz", "plate_x", "plate_z", "call")
 CALL_NAMES = {1: "strike", 0: "ball", -1: ""}
-CHUNK = 16384
+CHUNK = 8192
 NO_CALL, BALL, STRIKE = -1, 0, 1
 
 
@@ -65,7 +66,7 @@ def release_states(pitch: Pitch, n: int, rng: np.random.Generator) -> tuple[np.n
 
 def run_chunk(pitch: Pitch, n: int, seed: np.random.SeedSequence) -> np.ndarray:
     """Integrate n balls; one row per ball: t_end, final r, v, plate_x, plate_z, call."""
-    rng = np.random.default_rng(seed)
+    rng = rng_for(seed)
     law = law_for(pitch)
     lid, params = kernel.law_id(law.kernel), np.asarray(law.params, dtype=float)
     h, steps = pitch.sim.timestep, pitch.sim.steps
@@ -78,7 +79,6 @@ def run_chunk(pitch: Pitch, n: int, seed: np.random.SeedSequence) -> np.ndarray:
         raise NotImplementedError("the ensemble engine integrates with RK4 or Euler")
 
     r, v, w = release_states(pitch, n, rng)
-    noise = np.zeros((n, 3))
     active = np.ones(n, dtype=bool)
     flags = np.zeros(n, dtype=np.int64)
     out = np.full((n, 9), np.nan)
@@ -89,9 +89,7 @@ def run_chunk(pitch: Pitch, n: int, seed: np.random.SeedSequence) -> np.ndarray:
     r_prev, v_prev = r.copy(), v.copy()
     zb, zt = pitch.zone.bottom, pitch.zone.top
     for k in range(steps):
-        if std > 0:
-            rng.standard_normal(out=noise)
-        flagged = kernel.step(lid, params, r, v, w, noise, std, active, flags, touched, r_prev, v_prev,
+        flagged = kernel.step(lid, params, r, v, w, rng, std, active, flags, touched, r_prev, v_prev,
                               h, 1.0 / m, g, decay, rk4, field_scene, radius, PLATE_FRONT_Y, zb, zt)  # fmt: skip
         if not flagged:
             continue

@@ -9,11 +9,13 @@ from __future__ import annotations
 
 import ctypes.util
 import os
+import sys
 
 LIBRARIES = {"egl": "EGL", "osmesa": "OSMesa"}
 INSTALL = {"egl": "libegl1 libgl1-mesa-dri", "osmesa": "libosmesa6"}
 missing: str | None = None  # the backend wanted but not loadable, if any
 defaulted = "MUJOCO_GL" not in os.environ
+too_late = defaulted and "mujoco" in sys.modules  # mujoco was imported first, without MUJOCO_GL
 
 
 def choose() -> str:
@@ -35,6 +37,8 @@ def choose() -> str:
 
 def problem() -> str:
     """What to install, in one line."""
+    if too_late:
+        return "mujoco was imported before ballthrow with MUJOCO_GL unset; set MUJOCO_GL=egl or import ballthrow first"
     want = missing or os.environ.get("MUJOCO_GL", "")
     return (
         f"offscreen rendering needs OpenGL through EGL or OSMesa (MUJOCO_GL={want} is not available); "

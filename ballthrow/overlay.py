@@ -47,9 +47,8 @@ def draw(frame: np.ndarray, hud: Hud) -> np.ndarray:
     box_w = min(w, int(size * 0.62 * max(len(s) for s in lines)) + 2 * pad)
     box_h = min(h, line_h * len(lines) + 2 * pad + (int(size * 1.9) if hud.call else 0))
     region = frame[:box_h, :box_w]
+    region //= 2  # darken the panel's background (in place: cheaper than an alpha blend)
     img = Image.fromarray(region)
-    shade = Image.new("RGB", img.size, (0, 0, 0))
-    img = Image.blend(img, shade, 0.55)
     d = ImageDraw.Draw(img)
     f = font(size)
     for i, text in enumerate(lines):

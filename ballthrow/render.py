@@ -4,8 +4,10 @@ frames streamed to ffmpeg (mediapy.VideoWriter) and renamed into place only when
 from __future__ import annotations
 
 import math
+import queue
 import sys
-from collections.abc import Iterator
+import threading
+from collections.abc import Callable, Iterator
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -26,7 +28,7 @@ LAYOUTS = ("separate", "side-by-side")
 DEFAULT_CAMERA = {"field": "catcher", "free": "overview"}
 DEFAULT_SLOWMO = {"field": 8.0, "free": 1.0}
 TRAIL_RGBA = np.array([1.0, 0.62, 0.1, 0.9], dtype=np.float32)
-MAX_TRAIL_SEGMENTS = 600
+MAX_TRAIL_SEGMENTS = 100
 
 
 @dataclass(frozen=True)
@@ -153,7 +155,7 @@ class FrameMaker:
             self.renderer.scene.flags[mujoco.mjtRndFlag.mjRND_REFLECTION] = False
         self._ball = self.model.body("ball")
         self._qadr = int(self.model.jnt_qposadr[self._ball.jntadr[0]])
-        self._trail_width = float(self.model.geom_size[self.model.geom("ball").id][0]) * 0.45
+        self._trail_px = max(2.0, options.size[1] / 240)
         self.hud_title = f"{traj.pitch.name}  [{camera}]"
 
     def close(self) -> None:
@@ -188,21 +190,25 @@ class FrameMaker:
         )
 
     def _add_trail(self, k: int, pos: np.ndarray) -> None:
+        """The path so far as line segments: free to rasterise, unlike capsules (which cost
+        llvmpipe about 0.25 ms each per frame); width in pixels, scaled with the frame."""
         pts = self.traj.position[: k + 1]
         stride = max(1, math.ceil(len(pts) / MAX_TRAIL_SEGMENTS))
         pts = np.vstack([pts[::stride], pos])
+        keep = np.any(pts[1:] != pts[:-1], axis=1)
         scene = self.renderer.scene
         free = scene.maxgeom - scene.ngeom
-        for a, b in zip(pts[:-1][-free:], pts[1:][-free:], strict=True):
-            if np.allclose(a, b):
-                continue
+        line = mujoco.mjtGeom.mjGEOM_LINE
+        for a, b in list(zip(pts[:-1][keep], pts[1:][keep], strict=True))[-free:]:
             g = scene.geoms[scene.ngeom]
-            mujoco.mjv_initGeom(
-                g, mujoco.mjtGeom.mjGEOM_CAPSULE, np.zeros(3), np.zeros(3), np.eye(3).ravel(), TRAIL_RGBA
-            )
-            mujoco.mjv_connector(g, mujoco.mjtGeom.mjGEOM_CAPSULE, self._trail_width, a, b)
-            g.castshadow = False  # a drawing aid, not an object: no shadow on the field
+            mujoco.mjv_initGeom(g, line, _ZERO3, _ZERO3, _EYE9, TRAIL_RGBA)
+            mujoco.mjv_connector(g, line, self._trail_px, a, b)
+            g.castshadow = False  # a drawing aid, not an object
             scene.ngeom += 1
+
+
+_ZERO3 = np.zeros(3)
+_EYE9 = np.eye(3).ravel()
 
 
 def _ffmpeg() -> None:
@@ -210,6 +216,39 @@ def _ffmpeg() -> None:
     import mediapy
 
     mediapy.set_ffmpeg(imageio_ffmpeg.get_ffmpeg_exe())
+
+
+class _Background:
+    """Feed frames to ``sink`` on a thread (the pipe write releases the GIL, so it overlaps the
+    next frame's rendering); a short queue keeps memory flat; errors surface in the caller."""
+
+    def __init__(self, sink: Callable[[np.ndarray], None], depth: int = 3):
+        self._sink, self._queue = sink, queue.Queue(maxsize=depth)
+        self._error: BaseException | None = None
+        self._thread = threading.Thread(target=self._run, daemon=True)
+
+    def _run(self) -> None:
+        while (item := self._queue.get()) is not None:
+            if self._error is None:
+                try:
+                    self._sink(item)
+                except BaseException as e:  # noqa: BLE001 - re-raised in the caller
+                    self._error = e
+
+    def __call__(self, frame: np.ndarray) -> None:
+        if self._error is not None:
+            raise self._error
+        self._queue.put(frame)
+
+    def __enter__(self) -> _Background:
+        self._thread.start()
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self._queue.put(None)
+        self._thread.join()
+        if self._error is not None and exc[0] is None:
+            raise self._error
 
 
 def output_paths(out: Path, cameras: tuple[str, ...], layout: str) -> list[Path]:
@@ -254,16 +293,21 @@ def render_pitch(
     progress = sys.stderr.isatty() if progress is None else progress
     w, h = options.size
     crf = 18 if options.quality == "high" else 26
+    # x264 shares the 2 cores with llvmpipe: fast presets keep encoding off the critical path
+    preset = ["-preset", "veryfast" if options.quality == "high" else "ultrafast", "-threads", "1"]
     with tqdm(total=len(times) * len(cameras), unit="frame", disable=not progress, file=sys.stderr) as bar:
         for path, group in zip(paths, groups, strict=True):
             makers = [FrameMaker(traj, cam, options, model) for cam in group]
             try:
                 with (
                     atomic_path(path) as tmp,
-                    mediapy.VideoWriter(tmp, shape=(h, w * len(group)), fps=options.fps, crf=crf) as writer,
+                    mediapy.VideoWriter(
+                        tmp, shape=(h, w * len(group)), fps=options.fps, crf=crf, ffmpeg_args=preset
+                    ) as writer,
+                    _Background(writer.add_image) as add,
                 ):
                     for frame in iter_frames(makers, times):
-                        writer.add_image(frame)
+                        add(frame)
                         bar.update(len(group))
             finally:
                 for m in makers:

@@ -16,8 +16,10 @@ NOISE_CHUNK = 4096  # steps of noise drawn at a time (same numbers as drawing st
 
 
 def rng_for(seed: int | np.random.SeedSequence) -> np.random.Generator:
+    """The one kind of generator every path uses: numpy's SFC64 (17% faster normals than the
+    default PCG64, which matters to the ensemble engine) seeded by a SeedSequence."""
     ss = seed if isinstance(seed, np.random.SeedSequence) else np.random.SeedSequence(seed)
-    return np.random.default_rng(ss)
+    return np.random.Generator(np.random.SFC64(ss))
 
 
 def set_release(

@@ -114,7 +114,7 @@ def bench_ensemble(quick: bool) -> None:
 
 
 def bench_render(quick: bool) -> None:
-    from ballthrow.render import FrameMaker, RenderOptions, frame_times, render_pitch
+    from ballthrow.render import RenderOptions, frame_times, render_model, render_pitch
 
     rows = []
     size = (640, 360) if quick else (1280, 720)
@@ -123,19 +123,28 @@ def bench_render(quick: bool) -> None:
         p = load_pitch("fastball")
         traj = simulate(p)
         n = len(frame_times(traj, opts))
-        maker = FrameMaker(traj, "catcher", opts)
-        maker.frame(0.0)
-        t0 = time.perf_counter()
-        for _ in range(n):
-            maker.renderer.render()
-        bare = n / (time.perf_counter() - t0)
-        maker.close()
-        with tempfile.TemporaryDirectory() as tmp:
-            t0 = time.perf_counter()
-            render_pitch(p, Path(tmp) / "b.mp4", opts, progress=False)  # simulates too
-            pipe = n / (time.perf_counter() - t0)
+        model = render_model(p, traj, opts)
+        data = mujoco.MjData(model)
+        mujoco.mj_forward(model, data)
+        bare = pipe = 0.0
+        for _ in range(1 if quick else 3):  # alternate, keep the best of each: this VM is noisy
+            t0 = time.perf_counter()  # bare: a Renderer of the same scene and size, N render() calls
+            renderer = mujoco.Renderer(model, height=size[1], width=size[0])
+            if quality == "draft":
+                renderer.scene.flags[mujoco.mjtRndFlag.mjRND_SHADOW] = False
+                renderer.scene.flags[mujoco.mjtRndFlag.mjRND_REFLECTION] = False
+            renderer.update_scene(data, camera="catcher")
+            for _ in range(n):
+                renderer.render()
+            bare = max(bare, n / (time.perf_counter() - t0))
+            renderer.close()
+            with tempfile.TemporaryDirectory() as tmp:
+                t0 = time.perf_counter()
+                render_pitch(p, Path(tmp) / "b.mp4", opts, progress=False)  # simulates too
+                pipe = max(pipe, n / (time.perf_counter() - t0))
         rows.append((quality, f"{size[0]}x{size[1]}", n, f"{bare:.1f}", f"{pipe:.1f}", f"{bare / pipe - 1:.0%}"))
-    table("Rendering: frames per second, whole pipeline vs bare Renderer.render() (catcher camera)",
+    table("Rendering: frames per second (best of 3), whole pipeline (simulate, trail, overlay, encoding) vs a bare "
+          "Renderer (created, then render() per frame) of the same scene and size (catcher camera)",
           ("quality", "size", "frames", "bare render", "pipeline", "overhead (target < 25%)"), rows)  # fmt: skip
 
 
