@@ -267,7 +267,7 @@ def disagreements(results: Results) -> list[str]:
         f"is text only, without its figures. Drawn to equal scales the end point of fig. 16 is off by {100 * rel16:.2g}% "
         "of the distance flown (rms); in panels scaled to each curve, components that are zero without noise (x, v_x) "
         "show nothing but noise, and look the same for every γ.",
-        "**Random numbers.** The paper sums 12 uniforms for a normal; we use NumPy's Gaussian generator (PCG64), seeded.",
+        "**Random numbers.** The paper sums 12 uniforms for a normal; we use NumPy's Gaussian generator (on its SFC64 bit generator), seeded.",
     ]
 
 
