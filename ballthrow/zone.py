@@ -86,8 +86,8 @@ class Approach:
 def closest_approach(pos: np.ndarray, vel: np.ndarray, h: float, bottom: float, top: float, radius: float) -> Approach:
     """Sweep the ball's centre along each step's cubic Hermite path (exact for constant
     acceleration) and measure it against the prism. Steps that the bound below cannot rule
-    out are sampled coarsely; those whose samples cannot rule them out either are refined by
-    ternary search, so the answer is exact to ~1e-9 m however long the steps."""
+    out are measured exactly by :func:`step_min_distance` (the compiled rule the ensemble
+    engine uses too), so the answer is exact to ~1e-9 m however long the steps."""
     d_ends = distance_to_zone(pos, bottom, top)
     if len(pos) < 2:
         return Approach(float(d_ends.min()), None)
@@ -95,46 +95,15 @@ def closest_approach(pos: np.ndarray, vel: np.ndarray, h: float, bottom: float, 
     # the Hermite bulge: within a step it dips at most half the arc below the nearer end.
     arc = np.linalg.norm(pos[1:] - pos[:-1], axis=1) + 0.25 * h * np.linalg.norm(vel[1:] - vel[:-1], axis=1)
     lower = np.minimum(d_ends[:-1], d_ends[1:]) - 0.5 * arc
-    steps = np.flatnonzero(lower <= max(d_ends.min(), radius))
-    p0, p1, v0, v1 = pos[steps], pos[steps + 1], vel[steps], vel[steps + 1]
-    s = np.linspace(0.0, 1.0, COARSE)
-    d = distance_to_zone(hermite(p0, v0, p1, v1, h, np.broadcast_to(s, (len(p0), COARSE))), bottom, top)
-    i = d.argmin(axis=1)
-    d_coarse = d[np.arange(len(p0)), i]
-    slack = 0.5 * arc[steps] / (COARSE - 1)  # the same bound between coarse samples
-    todo = np.flatnonzero(d_coarse - slack <= max(d_coarse.min(), radius))
-    a, b = s[np.maximum(i[todo] - 1, 0)], s[np.minimum(i[todo] + 1, COARSE - 1)]
-    refined = np.minimum(_ternary(p0[todo], v0[todo], p1[todo], v1[todo], h, bottom, top, a, b), d_coarse[todo])
-    touching = steps[todo[refined <= radius]]
-    return Approach(float(refined.min()), int(touching[0]) if len(touching) else None)
-
-
-def _ternary(
-    p0: np.ndarray, v0: np.ndarray, p1: np.ndarray, v1: np.ndarray, h: float, bottom: float, top: float,
-    a: np.ndarray, b: np.ndarray,
-) -> np.ndarray:  # fmt: skip
-    """Minimum distance of each row's Hermite path to the zone inside the bracket [a, b]."""
-
-    def f(x: np.ndarray) -> np.ndarray:
-        return distance_to_zone(hermite(p0, v0, p1, v1, h, x[:, None])[:, 0], bottom, top)
-
-    for _ in range(REFINE):
-        m1, m2 = a + (b - a) / 3, b - (b - a) / 3
-        left = f(m1) < f(m2)
-        a, b = np.where(left, a, m1), np.where(left, m2, b)
-    return f((a + b) / 2)
-
-
-def refined_min_distance(
-    p0: np.ndarray, v0: np.ndarray, p1: np.ndarray, v1: np.ndarray, h: float, bottom: float, top: float
-) -> np.ndarray:
-    """Exact minimum distance to the zone of each row's step path (rows of states (M, 3)):
-    coarse samples for the bracket, then ternary search, as :func:`closest_approach` does."""
-    s = np.linspace(0.0, 1.0, COARSE)
-    d = distance_to_zone(hermite(p0, v0, p1, v1, h, np.broadcast_to(s, (len(p0), COARSE))), bottom, top)
-    i = d.argmin(axis=1)
-    a, b = s[np.maximum(i - 1, 0)], s[np.minimum(i + 1, COARSE - 1)]
-    return np.minimum(_ternary(p0, v0, p1, v1, h, bottom, top, a, b), d.min(axis=1))
+    best, touch = float(d_ends.min()), None
+    for k in np.flatnonzero(lower <= max(best, radius)):
+        if lower[k] > max(best, radius):
+            continue  # ruled out by a step measured meanwhile
+        d = step_min_distance(*pos[k], *vel[k], *pos[k + 1], *vel[k + 1], h, bottom, top)
+        best = min(best, d)
+        if d <= radius and touch is None:
+            touch = int(k)
+    return Approach(best, touch)
 
 
 @numba.njit(cache=True)

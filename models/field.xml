@@ -15,9 +15,9 @@
 
   <asset>
     <include file="ball_assets.xml"/>
-    <texture name="sky" type="skybox" builtin="gradient" rgb1="0.45 0.65 0.90" rgb2="0.90 0.95 1.0" width="256" height="256"/>
+    <texture name="sky" type="skybox" builtin="gradient" rgb1="0.45 0.65 0.90" rgb2="0.90 0.95 1.0" width="64" height="64"/>
     <texture name="grass" type="2d" builtin="checker" rgb1="0.20 0.45 0.18" rgb2="0.22 0.50 0.20"
-             width="512" height="512" mark="none"/>
+             width="64" height="64" mark="none"/>
     <material name="grass" texture="grass" texrepeat="40 40" reflectance="0"/>
     <material name="dirt" rgba="0.62 0.45 0.30 1"/>
     <material name="white" rgba="0.97 0.97 0.97 1"/>

@@ -169,3 +169,16 @@ def test_pitch_thrown_away_from_plate_has_no_call():
     )
     tr = simulate(p)
     assert tr.plate is None and tr.call.call is None
+
+
+def test_compiled_prism_distance_is_the_same_rule():
+    """The ensemble engine and the swept check use the compiled scalar distance; the sampled
+    states use the numpy one: they must agree everywhere, inside, outside, at edges."""
+    from ballthrow.zone import prism_distance
+
+    rng = np.random.default_rng(0)
+    pts = rng.uniform([-0.6, -0.3, 0.0], [0.6, 0.8, 1.6], (5000, 3))
+    exact = distance_to_zone(pts, BOTTOM, TOP)
+    compiled = np.array([prism_distance(*p, BOTTOM, TOP) for p in pts])
+    assert (exact == 0).sum() > 100
+    assert np.abs(exact - compiled).max() < 1e-12
