@@ -142,10 +142,6 @@ class Scatter:
     spin: float = _q(0.0, "rad/s", "spin rate", "nonnegative")
     position: float = _q(0.0, "m", "release point, per coordinate", "nonnegative")
 
-    @property
-    def any(self) -> bool:
-        return any((self.speed, self.direction, self.spin, self.position))
-
 
 SECTIONS: dict[str, type] = {
     "ball": Ball, "release": Release, "model": Model, "zone": Zone, "sim": Sim, "scatter": Scatter,
