@@ -107,8 +107,6 @@ def simulate(
             # mj_step senses and collides at the start of the step: what it reports now is state k - 1
             if sensor >= 0:
                 zone_hit[k - 1] = data.sensordata[sensor] > 0
-            # The ground plane is checked by geometry: RK4 collides at its sub-stages, so the
-            # contact list left after a step belongs to none of the recorded states.
             # The ground plane is checked by geometry, not by the contact list (RK4 collides at
             # sub-stages, and a long step can dip into the ground and bounce out between two
             # recorded states): state k is down, or state k-1's ballistic path reached z = r.
@@ -130,7 +128,7 @@ def simulate(
         if sensor >= 0:  # sense the last state too
             mujoco.mj_forward(model, data)
             zone_hit[k] = data.sensordata[sensor] > 0
-    if k == n:
+    if k == n and not (stop_at_events and events):  # ran out of time rather than stopped
         events.append(Event("end", float(t[k]), tuple(pos[k].tolist())))
     s = slice(0, k + 1)
     traj = Trajectory(
