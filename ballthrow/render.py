@@ -294,7 +294,14 @@ def render_pitch(
     w, h = options.size
     crf = 18 if options.quality == "high" else 26
     # x264 shares the 2 cores with llvmpipe: fast presets keep encoding off the critical path
-    preset = ["-preset", "veryfast" if options.quality == "high" else "ultrafast", "-threads", "1"]
+    preset = [
+        "-preset",
+        "veryfast" if options.quality == "high" else "ultrafast",
+        "-tune",
+        "zerolatency",
+        "-threads",
+        "1",
+    ]
     with tqdm(total=len(times) * len(cameras), unit="frame", disable=not progress, file=sys.stderr) as bar:
         for path, group in zip(paths, groups, strict=True):
             makers = [FrameMaker(traj, cam, options, model) for cam in group]
