@@ -5,7 +5,8 @@ from . import gl
 gl.choose()  # before anything imports mujoco: it reads MUJOCO_GL once, at import
 
 from .errors import BallthrowError, InputError, RenderError, UnknownNameError  # noqa: E402
-from .pitch import Pitch, load_pitch, preset_names  # noqa: E402
+from .loading import load_pitch, preset_names  # noqa: E402
+from .pitch import Pitch  # noqa: E402
 from .simulate import simulate  # noqa: E402
 from .trajectory import Event, Trajectory  # noqa: E402
 

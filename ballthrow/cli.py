@@ -9,7 +9,7 @@ from collections.abc import Callable, Sequence
 
 from . import report
 from .errors import BallthrowError, RenderError
-from .pitch import load_pitch, preset_names, read_raw, schema
+from .loading import load_pitch, preset_names, read_raw, schema
 
 EXIT_USAGE = 2
 

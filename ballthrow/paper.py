@@ -17,8 +17,9 @@ import numpy as np
 
 from . import plots
 from .errors import InputError
+from .loading import load_pitch
 from .outputs import atomic_text
-from .pitch import Pitch, load_pitch
+from .pitch import Pitch
 from .simulate import simulate
 from .trajectory import Trajectory
 
