@@ -227,10 +227,11 @@ def run(
     return summary, results
 
 
-def render_first(csv_path: str | Path, n: int, out_dir: str | Path) -> list[Path]:
-    """Render the first ``n`` replayable pitches of a CSV (catcher's view) to MP4."""
+def render_first(csv_path: str | Path, n: int, out_dir: str | Path, options: Any = None) -> list[Path]:
+    """Render the first ``n`` replayable pitches of a CSV to MP4 (default: the catcher's view)."""
     from .render import RenderOptions, render_pitch
 
+    options = options or RenderOptions(cameras=("catcher",))
     _, rows = read_rows(csv_path)
     written: list[Path] = []
     for row in rows:
@@ -241,7 +242,7 @@ def render_first(csv_path: str | Path, n: int, out_dir: str | Path) -> list[Path
         except ValueError:
             continue
         name = f"statcast-{row.get('', len(written))}-{row.get('pitch_type', '')}.mp4"
-        written.extend(render_pitch(pitch, Path(out_dir) / name, RenderOptions(cameras=("catcher",))))
+        written.extend(render_pitch(pitch, Path(out_dir) / name, options))
     return written
 
 
@@ -249,4 +250,4 @@ def _fmt(v: Any) -> str:
     return f"{v:.4f}" if isinstance(v, float) else str(v)
 
 
-__all__ = ["INCH", "pitch_for", "read_rows", "release_state", "replay", "run"]
+__all__ = ["INCH", "pitch_for", "read_rows", "release_state", "render_first", "replay", "run"]

@@ -80,3 +80,17 @@ def test_csv_missing_columns_is_a_clear_error(tmp_path, capsys):
     err = capsys.readouterr().err
     assert "missing columns" in err and "vx0" in err
     assert not (tmp_path / "o.csv").exists()
+
+
+@needs_data
+def test_render_first_pitches_of_a_day(tmp_path):
+    import imageio_ffmpeg
+
+    from ballthrow.render import RenderOptions
+
+    opts = RenderOptions(cameras=("catcher",), size=(160, 90), quality="draft", fps=20, hold=0.2)
+    paths = statcast.render_first(DATA, 2, tmp_path, opts)
+    assert [p.name for p in paths] == ["statcast-0-SL.mp4", "statcast-1-SL.mp4"]
+    for p in paths:
+        frames, _ = imageio_ffmpeg.count_frames_and_secs(str(p))
+        assert frames > 20
