@@ -57,7 +57,7 @@
 
     <include file="ball.xml"/>
 
-    <camera name="catcher" pos="0 -3.2 1.25" xyaxes="1 0 0 0 0.2 1" fovy="26"/>
+    <camera name="catcher" pos="0 -3.2 1.25" xyaxes="1 0 0 0 0.105 1" fovy="32"/>
     <camera name="side" pos="9.0 8.6 1.3" xyaxes="0 1 0 0 0 1" fovy="58"/>
     <camera name="pitcher" pos="0 21.5 2.4" xyaxes="-1 0 0 0 -0.074 1" fovy="16"/>
     <camera name="overhead" pos="0 8.8 20" xyaxes="0 1 0 -1 0 0" fovy="50"/>
