@@ -102,20 +102,20 @@ def run_chunk(pitch: Pitch, n: int, seed: np.random.SeedSequence) -> np.ndarray:
             plate_t[idx[first]] = t0 + s[first] * h
             out[idx[first], 7] = p[first, 0]
             out[idx[first], 8] = p[first, 2]
+        passed = np.flatnonzero((flags & kernel.PASSED) & ~(flags & kernel.GROUND))
+        out[passed, 0] = t0 + h
+        out[passed, 1:4], out[passed, 4:7] = r[passed], v[passed]
         idx = np.flatnonzero(flags & kernel.GROUND)
-        if len(idx):
-            ground_t[idx] = t0 + _touchdown_fraction(r_prev[idx], v_prev[idx], v[idx], radius, h) * h
-            out[idx, 0] = ground_t[idx]
-        done = np.flatnonzero(flags & (kernel.GROUND | kernel.PASSED))
-        if len(done):
-            passed = (flags[done] & kernel.GROUND) == 0
-            out[done[passed], 0] = t0 + h
-            active[done] = False
-            out[done, 1:4], out[done, 4:7] = r[done], v[done]
-            if not active.any():
-                break
-    live = active
-    out[live, 1:4], out[live, 4:7] = r[live], v[live]
+        if len(idx):  # end on the touchdown itself, as the MuJoCo path does
+            tau = _touchdown_fraction(r_prev[idx], v_prev[idx], v[idx], radius, h)[:, None] * h
+            acc = (v[idx] - v_prev[idx]) / h
+            ground_t[idx] = out[idx, 0] = t0 + tau[:, 0]
+            out[idx, 1:4] = r_prev[idx] + v_prev[idx] * tau + 0.5 * acc * tau * tau
+            out[idx, 4:7] = v_prev[idx] + acc * tau
+        active[flags & (kernel.GROUND | kernel.PASSED) > 0] = False
+        if not active.any():
+            break
+    out[active, 1:4], out[active, 4:7] = r[active], v[active]
     reached = np.isfinite(plate_t) & (plate_t < ground_t)
     out[~reached, 7:9] = np.nan
     call = np.where(reached, np.where(touched, STRIKE, BALL), NO_CALL)

@@ -52,6 +52,19 @@ def test_one_sample_equals_the_mujoco_path_with_the_baseball_model(preset):
     assert row[7] == pytest.approx(tr.plate.x, abs=1e-6) and row[8] == pytest.approx(tr.plate.z, abs=1e-6)
 
 
+def test_one_sample_that_lands_ends_where_the_mujoco_path_touches_down():
+    p = load_pitch("wild-wind", ["release.velocity=[0, -80, -20] mph"])
+    row = ensemble.run_chunk(p, 1, ensemble.chunk_seeds(2, 1)[0])[0]
+    tr = simulate(p, seed=ensemble.chunk_seeds(2, 1)[0])
+    assert tr.events[-1].kind == "ground" and row[9] == ensemble.NO_CALL and tr.call.call is None
+    # both end on the interpolated touchdown z = r; the MuJoCo path extrapolates it with the
+    # previous step's acceleration (its own last state may carry the bounce), the engine (no
+    # contacts) with the step's own: a few microseconds apart
+    assert row[0] == pytest.approx(tr.t[-1], abs=1e-5)
+    assert np.abs(row[1:4] - tr.position[-1]).max() < 2e-4
+    assert row[3] == pytest.approx(p.ball.radius, abs=1e-9) and tr.position[-1, 2] == pytest.approx(p.ball.radius)
+
+
 @pytest.mark.parametrize("h", [1e-3, 1e-2])
 def test_ornstein_uhlenbeck_variance(h):
     m, rho, gamma, T, n = 0.145, 0.29, 0.2, 1.0, 20000
