@@ -70,7 +70,7 @@ def cmd_simulate(args: argparse.Namespace) -> int:
     if args.csv:
         traj.to_csv(args.csv)
     if args.json:
-        print(json.dumps(report.summary(traj), indent=2))
+        print(json.dumps(traj.summary(), indent=2))
     else:
         print(report.text(traj))
         if args.csv:

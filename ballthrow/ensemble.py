@@ -21,7 +21,7 @@ import numpy as np
 from . import kernel
 from .forces import law_for, noise_force_std
 from .pitch import Pitch
-from .simulate import rng_for
+from .simulate import rng_for, touchdown_delay
 from .stats import Moments, wilson_interval
 from .zone import PLATE_FRONT_Y, hermite, hermite_crossing
 
@@ -107,8 +107,8 @@ def run_chunk(pitch: Pitch, n: int, seed: np.random.SeedSequence) -> np.ndarray:
         out[passed, 1:4], out[passed, 4:7] = r[passed], v[passed]
         idx = np.flatnonzero(flags & kernel.GROUND)
         if len(idx):  # end on the touchdown itself, as the MuJoCo path does
-            tau = _touchdown_fraction(r_prev[idx], v_prev[idx], v[idx], radius, h)[:, None] * h
-            acc = (v[idx] - v_prev[idx]) / h
+            acc = (v[idx] - v_prev[idx]) / h  # the step's own: the engine has no contacts to bounce it
+            tau = touchdown_delay(r_prev[idx, 2] - radius, v_prev[idx, 2], acc[:, 2], h)[:, None]
             ground_t[idx] = out[idx, 0] = t0 + tau[:, 0]
             out[idx, 1:4] = r_prev[idx] + v_prev[idx] * tau + 0.5 * acc * tau * tau
             out[idx, 4:7] = v_prev[idx] + acc * tau
@@ -120,16 +120,6 @@ def run_chunk(pitch: Pitch, n: int, seed: np.random.SeedSequence) -> np.ndarray:
     out[~reached, 7:9] = np.nan
     call = np.where(reached, np.where(touched, STRIKE, BALL), NO_CALL)
     return np.column_stack([out, call])
-
-
-def _touchdown_fraction(r0: np.ndarray, v0: np.ndarray, v1: np.ndarray, radius: float, h: float) -> np.ndarray:
-    """Fraction of the step where z comes down to the radius (the step's own acceleration)."""
-    z, vz, az = r0[:, 2] - radius, v0[:, 2], (v1[:, 2] - v0[:, 2]) / h
-    disc = np.maximum(vz * vz - 2 * az * z, 0.0)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        tau = np.where(np.abs(az) > 1e-12, (-vz - np.sqrt(disc)) / az, -z / vz)
-        tau = np.where(tau < 0, (-vz + np.sqrt(disc)) / np.where(az == 0, 1, az), tau)
-    return np.clip(np.nan_to_num(tau / h, nan=1.0), 0.0, 1.0)
 
 
 @dataclass

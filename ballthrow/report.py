@@ -15,11 +15,6 @@ M_TO_FT = 1 / 0.3048
 M_TO_IN = 1 / 0.0254
 
 
-def summary(traj: Trajectory) -> dict[str, Any]:
-    """The JSON summary: ``final``, ``events`` and what later stages add (plate, call, ...)."""
-    return traj.summary()
-
-
 def _speed(v: np.ndarray) -> str:
     s = float(np.linalg.norm(v))
     return f"{s:.2f} m/s ({s * MPS_TO_MPH:.1f} mph, {s * MPS_TO_KMH:.1f} km/h)"

@@ -165,14 +165,21 @@ def _touchdown(
     if k == 0 or pos[k - 1, 2] <= r:
         return Event("ground", float(t[k]), tuple(pos[k].tolist())), vel[k].copy()
     acc = (vel[k - 1] - vel[k - 2]) / h if k >= 2 else np.array([0.0, 0.0, -g])
-    z, vz, az = pos[k - 1, 2] - r, vel[k - 1, 2], acc[2]  # z + vz tau + az tau^2 / 2 = 0
-    if abs(az) < 1e-12:
-        tau = -z / vz if vz < 0 else h
-    else:
-        disc = vz * vz - 2 * az * z
-        tau = (-vz - np.sqrt(disc)) / az if disc >= 0 else h
-        if tau < 0:
-            tau = (-vz + np.sqrt(disc)) / az
-    tau = float(min(max(tau, 0.0), h))
+    tau = float(touchdown_delay(pos[k - 1, 2] - r, vel[k - 1, 2], acc[2], h))
     p = pos[k - 1] + vel[k - 1] * tau + 0.5 * acc * tau * tau
     return Event("ground", float(t[k - 1] + tau), tuple(p.tolist())), vel[k - 1] + acc * tau
+
+
+def touchdown_delay(z: np.ndarray, vz: np.ndarray, az: np.ndarray, h: float) -> np.ndarray:
+    """Time after a state at height z above touchdown, falling at vz with acceleration az, when
+    z + vz tau + az tau^2 / 2 = 0 (the first root ahead), clipped to the step [0, h]; h where
+    the path does not come down within reach. Floats or arrays: both the MuJoCo path and the
+    ensemble engine use it."""
+    z, vz, az = np.broadcast_arrays(*(np.asarray(x, dtype=float) for x in (z, vz, az)))
+    disc = vz * vz - 2 * az * z
+    with np.errstate(divide="ignore", invalid="ignore"):
+        linear = np.where(vz < 0, -z / vz, h)
+        root = np.sqrt(np.maximum(disc, 0.0))
+        near, far = (-vz - root) / az, (-vz + root) / az
+        quadratic = np.where(disc >= 0, np.where(near < 0, far, near), h)
+    return np.clip(np.where(np.abs(az) < 1e-12, linear, quadratic), 0.0, h)

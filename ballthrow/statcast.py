@@ -20,7 +20,7 @@ from typing import Any
 from .errors import InputError
 from .outputs import atomic_text, check_writable
 from .pitch import Model, Pitch, Release, Sim, Zone
-from .zone import INCH, PLATE_HALF_WIDTH
+from .zone import PLATE_HALF_WIDTH
 
 FT = 0.3048
 FIT_Y0 = 50.0  # ft: Statcast's fit gives the velocity where y = 50 ft
@@ -250,4 +250,4 @@ def _fmt(v: Any) -> str:
     return f"{v:.4f}" if isinstance(v, float) else str(v)
 
 
-__all__ = ["INCH", "pitch_for", "read_rows", "release_state", "render_first", "replay", "run"]
+__all__ = ["pitch_for", "read_rows", "release_state", "render_first", "replay", "run"]

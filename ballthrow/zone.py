@@ -139,8 +139,9 @@ def step_min_distance(
     x1: float, y1: float, z1: float, ux1: float, uy1: float, uz1: float,
     h: float, bottom: float, top: float,
 ) -> float:  # fmt: skip
-    """:func:`refined_min_distance` for one step in plain float arithmetic (coarse samples of
-    the Hermite path, then ternary search in the best bracket), for the compiled engine."""
+    """The smallest distance from one step's Hermite path to the zone, compiled: coarse samples
+    of the path, then ternary search in the best bracket. The umpire's swept check and the
+    ensemble engine both call it."""
     best, best_i = 1e300, 0
     for i in range(COARSE):
         d = _hermite_distance(x0, y0, z0, ux0, uy0, uz0, x1, y1, z1, ux1, uy1, uz1, h, bottom, top, i / (COARSE - 1))
