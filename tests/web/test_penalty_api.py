@@ -239,3 +239,19 @@ def test_the_real_process_pool_kicks(tmp_path):
         s = c.post("/api/penalties", json={"name": "Pool"}).json()
         r = c.post(f"/api/penalties/{s['shootout']}/kicks", json={"aim_x_m": -2.0, "aim_z_m": 0.5})
         assert r.status_code == 200 and r.json()["kicks_left"] == 4
+
+
+def test_a_kick_that_cannot_reach_its_aim_is_422_and_changes_nothing(client, monkeypatch):
+    """The aim solver's refusal (a chip too slow for its height, after the scatter) plays no kick."""
+    from ballthrow.errors import InputError
+    from ballthrow.game import penalty
+
+    def unreachable(*args):
+        raise InputError("release.aim: at 15.00 m/s the ball does not reach the plane y = 0 m within sim.duration")
+
+    s = new(client)
+    before = state(client, s["shootout"])
+    monkeypatch.setattr(penalty, "play", unreachable)
+    r = client.post(f"/api/penalties/{s['shootout']}/kicks", json={"speed_kmh": 60, "aim_z_m": 3.0})
+    assert r.status_code == 422 and r.json()["field"] == "speed_kmh" and "kick harder or aim lower" in r.json()["error"]
+    assert state(client, s["shootout"]) == before
