@@ -25,9 +25,14 @@ class Page:
 class ApiGroup:
     routes: Callable[[Context], list[BaseRoute]]  # its routes, full paths ("/api/games", ...)
     description: str = ""
+    warm_up: Callable[[], None] | None = None  # run in each physics worker as it starts (compile its physics)
 
 
-PAGES: Registry[Page] = Registry("page", modules=("ballthrow.web.pitcher.routes", "ballthrow.web.workbench.routes"))
+PAGES: Registry[Page] = Registry(
+    "page", modules=("ballthrow.web.pitcher.routes", "ballthrow.web.penalty.routes", "ballthrow.web.workbench.routes")
+)
 APIS: Registry[ApiGroup] = Registry(
-    "API group", modules=("ballthrow.web.scene", "ballthrow.web.pitcher.routes", "ballthrow.web.workbench.routes")
+    "API group",
+    modules=("ballthrow.web.scene", "ballthrow.web.pitcher.routes", "ballthrow.web.penalty.routes",
+             "ballthrow.web.workbench.routes"),  # fmt: skip
 )
