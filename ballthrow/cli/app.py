@@ -17,7 +17,7 @@ EXIT_USAGE = 2
 
 Command = Callable[[argparse.Namespace], int]
 COMMANDS: dict[str, tuple[Callable[[argparse.ArgumentParser], None], Command]] = {}
-COMMAND_MODULES = ("core", "video", "runs", "paper")  # ballthrow.cli.<name>, in help order
+COMMAND_MODULES = ("core", "video", "runs", "sweep", "paper")  # ballthrow.cli.<name>, in help order
 
 
 def command(name: str, setup: Callable[[argparse.ArgumentParser], None]) -> Callable[[Command], Command]:

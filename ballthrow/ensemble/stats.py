@@ -37,6 +37,16 @@ class Moments:
         self.m2 = self.m2 + m2b + np.outer(delta, delta) * (self.n * nb / n)
         self.n = n
 
+    def merge(self, other: Moments) -> None:
+        """Fold in another sample's moments (Chan et al.): the same as :meth:`add` of its rows."""
+        if other.n == 0:
+            return
+        delta = other.mean - self.mean
+        n = self.n + other.n
+        self.mean = self.mean + delta * (other.n / n)
+        self.m2 = self.m2 + other.m2 + np.outer(delta, delta) * (self.n * other.n / n)
+        self.n = n
+
     @property
     def cov(self) -> np.ndarray:
         return self.m2 / (self.n - 1) if self.n > 1 else np.full((self.dim, self.dim), np.nan)
