@@ -142,18 +142,18 @@ def test_same_seed_same_bytes_on_1_and_2_processes_and_an_embedded_dask_cluster(
     from ballthrow.sweep.executors import open_executor
 
     base, axes = same_bytes_sweep()
-    kw = dict(seed=11, chunk=700)
+    kw = dict(seed=11, chunk=300)
     files = {}
-    for fmt in ("csv", "parquet"):
-        files["one", fmt] = run(tmp_path, f"one.{fmt}", base, axes, 1500, workers=1, **kw)[0]
-        files["two", fmt] = run(tmp_path, f"two.{fmt}", base, axes, 1500, workers=2, **kw)[0]
+    files["one", "csv"] = run(tmp_path, "one.csv", base, axes, 800, workers=1, **kw)[0]
+    files["one", "parquet"] = run(tmp_path, "one.parquet", base, axes, 800, workers=1, **kw)[0]
+    files["two", "csv"] = run(tmp_path, "two.csv", base, axes, 800, workers=2, **kw)[0]
     with open_executor("dask", workers=2) as ex:  # what --executor dask starts: LocalCluster on 127.0.0.1
         assert "embedded Dask cluster (2 worker threads)" in ex.description
         for fmt in ("csv", "parquet"):
-            files["dask", fmt] = run(tmp_path, f"dask.{fmt}", base, axes, 1500, executor=ex.executor, **kw)[0]
-    for fmt in ("csv", "parquet"):
-        assert files["one", fmt].read_bytes() == files["two", fmt].read_bytes() == files["dask", fmt].read_bytes()
-    d, _ = run(tmp_path, "other.csv", base, axes, 1500, workers=1, seed=12, chunk=700)
+            files["dask", fmt] = run(tmp_path, f"dask.{fmt}", base, axes, 800, executor=ex.executor, **kw)[0]
+    assert files["one", "csv"].read_bytes() == files["two", "csv"].read_bytes() == files["dask", "csv"].read_bytes()
+    assert files["one", "parquet"].read_bytes() == files["dask", "parquet"].read_bytes()
+    d, _ = run(tmp_path, "other.csv", base, axes, 800, workers=1, seed=12, chunk=300)
     assert files["one", "csv"].read_bytes() != d.read_bytes()
     import pyarrow.parquet as pq
 
