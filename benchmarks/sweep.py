@@ -4,11 +4,11 @@ the same run, and how the chunk size was chosen.
     python benchmarks/sweep.py            # chunk scan, then a 500-point x 20,000 = 10^7-pitch sweep on each
     python benchmarks/sweep.py --quick    # smaller sizes (a smoke run, not the figures)
 
-1. Chunk scan: a 8-point sweep of 2^16 pitches per point on each executor for several chunk
-   sizes. Every chunk is one task: small chunks pay the per-task cost (a scene compile for the
+1. Chunk scan: an 8-point sweep of 2^15 pitches per point on each executor for several chunk
+   sizes (best of two, interleaved; the Dask workers warmed up first). Every chunk is one task: small chunks pay the per-task cost (a scene compile for the
    ground, a kernel look-up, a Dask round trip) more often; large chunks hold more rows per
    worker at once and leave workers idle while the last chunks of the sweep finish. The pick is
-   the smallest chunk within 2% of the best rate on both executors.
+   the smallest chunk within 3% of the best rate on both executors.
 2. The sweep: --points (rows x columns of the grid) x -n pitches with the default chunk, on
    `processes` and on `dask` (LocalCluster on 127.0.0.1), both with --workers (default: all
    cores). The rate is pitches over the time from the first task to the last row; the wall time
@@ -61,18 +61,21 @@ def scan(chunks: list[int], points: int, n: int, workers: int, tmp: Path) -> int
     grid = Grid(base, axes(points // 2, 2))
     rates: dict[tuple[str, int], float] = {}
     with open_executor("dask", workers) as dask:
-        for chunk in chunks:
-            for name, ex in (("processes", "processes"), ("dask", dask.executor)):
-                r = write(Sweep(grid, n, 1, chunk), tmp / f"scan-{name}-{chunk}.csv", ex, workers=workers if
-                          name == "processes" else None, progress=False)  # fmt: skip
-                rates[name, chunk] = r.rate
+        write(Sweep(grid, 1000, 1, 1000), tmp / "warm.csv", dask.executor, progress=False)  # workers load the kernel
+        for _ in range(2):  # best of two, interleaved: the machine is shared
+            for chunk in chunks:
+                for name, ex in (("processes", "processes"), ("dask", dask.executor)):
+                    r = write(Sweep(grid, n, 1, chunk), tmp / f"scan-{name}-{chunk}.csv", ex, workers=workers if
+                              name == "processes" else None, progress=False)  # fmt: skip
+                    rates[name, chunk] = max(rates.get((name, chunk), 0.0), r.rate)
     best = {e: max(rates[e, c] for c in chunks) for e in ("processes", "dask")}
-    pick = next(c for c in chunks if all(rates[e, c] >= 0.98 * best[e] for e in best))
-    table(f"Chunk scan: {len(grid)} points x {n:,} pitches, {workers} workers (pitches/s)",
-          ("chunk", "tasks", "processes", "dask", "dask vs processes"),
+    score = {c: min(rates[e, c] / best[e] for e in best) for c in chunks}  # the worse of the two, vs its best
+    table(f"Chunk scan: {len(grid)} points x {n:,} pitches, {workers} workers (pitches/s, best of 2)",
+          ("chunk", "tasks", "processes", "dask", "dask vs processes", "worse of the two vs its best"),
           [(f"{c:,}", len(grid) * -(-n // c), f"{rates['processes', c]:,.0f}", f"{rates['dask', c]:,.0f}",
-            f"{rates['dask', c] / rates['processes', c]:.1%}") for c in chunks])  # fmt: skip
-    print(f"\nsmallest chunk within 2% of the best rate on both executors: {pick:,} (default CHUNK = {CHUNK:,})")
+            f"{rates['dask', c] / rates['processes', c]:.1%}", f"{score[c]:.1%}") for c in chunks])  # fmt: skip
+    pick = next((c for c in chunks if score[c] >= 0.97), max(chunks, key=score.get))
+    print(f"\nsmallest chunk within 3% of the best rate on both executors: {pick:,} (default CHUNK = {CHUNK:,})")
     return pick
 
 
@@ -111,7 +114,7 @@ def main() -> None:
     ap.add_argument("--skip-scan", action="store_true")
     args = ap.parse_args()
     rows, cols = (int(x) for x in args.points.lower().split("x"))
-    n, scan_n = args.n, 2**16
+    n, scan_n = args.n, 2**15
     if args.quick:
         rows, cols, n, scan_n = 4, 5, 5000, 2**13
     print(f"# ballthrow sweep benchmark ({os.cpu_count()} cores, load average {load()})")
