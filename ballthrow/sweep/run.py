@@ -201,19 +201,7 @@ def write(sweep: Sweep, out: str | Path, executor: str | Executor = "processes",
     suffix = check_format(out)
     check_writable(out)
     cp = Checkpoint(out, sweep.spec())
-    if resume:
-        done = cp.resume()
-        if len(done) > len(sweep.grid):
-            raise InputError(f"--resume: {cp.path} holds more points than the grid has; delete it to start over")
-    else:
-        held = cp.existing()
-        if held:
-            if cp.belongs():
-                raise InputError(f"{cp.path} holds {held} finished points of this sweep: add --resume to go on from "
-                                 "there, or delete it to start over")  # fmt: skip
-            print(f"ballthrow: replacing {cp.path} (another sweep's checkpoint)", file=sys.stderr)
-        cp.start()
-        done = []
+    done = _open_checkpoint(cp, resume, len(sweep.grid))
     plot = {c: [] for c in plot_columns} if plot_columns else None
     names = [c.name for c in sweep.columns]
     where = {c: names.index(c) for c in plot_columns}
@@ -251,9 +239,10 @@ def write(sweep: Sweep, out: str | Path, executor: str | Executor = "processes",
                             cp.add(row)
                             for c in plot_columns:
                                 plot[c].append(row[where[c]])
+                        t1 = time.perf_counter()  # the last row: shutting the workers down is not counted
             finally:
                 table.close()
-        seconds = time.perf_counter() - t0
+        seconds = (t1 if len(done) < len(sweep.grid) else time.perf_counter()) - t0
         cp.remove()
     except BaseException:
         if cp.existing() == 0:  # nothing finished: nothing worth keeping
@@ -262,3 +251,20 @@ def write(sweep: Sweep, out: str | Path, executor: str | Executor = "processes",
     finally:
         cp.close()
     return Report(len(sweep.grid), (len(sweep.grid) - len(done)) * sweep.n, len(done), seconds, description, out, plot)
+
+
+def _open_checkpoint(cp: Checkpoint, resume: bool, points: int) -> list[list]:
+    """The finished rows to replay (with --resume), the checkpoint ready for the next ones."""
+    if resume:
+        done = cp.resume()
+        if len(done) > points:
+            raise InputError(f"--resume: {cp.path} holds more points than the grid has; delete it to start over")
+        return done
+    held = cp.existing()
+    if held:
+        if cp.belongs():
+            raise InputError(f"{cp.path} holds {held} finished points of this sweep: add --resume to go on from "
+                             "there, or delete it to start over")  # fmt: skip
+        print(f"ballthrow: replacing {cp.path} (another sweep's checkpoint)", file=sys.stderr)
+    cp.start()
+    return []
