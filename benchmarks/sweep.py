@@ -4,20 +4,27 @@ the same run, and how the chunk size was chosen.
     python benchmarks/sweep.py            # chunk scan, then a 500-point x 20,000 = 10^7-pitch sweep on each
     python benchmarks/sweep.py --quick    # smaller sizes (a smoke run, not the figures)
 
+Two measures of each run, both from the first task to the last row (starting and stopping the
+pool or the cluster are timed apart):
+- pitches per second of wall time: what a user sees, and what the target is stated in;
+- CPU seconds per million pitches, summed over this process (driver, and with Dask the
+  scheduler) and every worker process (from /proc): the work each executor needs. On a shared
+  machine the wall rate follows the other users' load; the CPU cost barely does.
+
 1. Chunk scan: an 8-point sweep of 2^15 pitches per point on each executor for several chunk
-   sizes (best of two, interleaved; the Dask workers warmed up first). Every chunk is one task: small chunks pay the per-task cost (a scene compile for the
-   ground, a kernel look-up, a Dask round trip) more often; large chunks hold more rows per
-   worker at once and leave workers idle while the last chunks of the sweep finish. The pick is
-   the smallest chunk within 3% of the best rate on both executors.
+   sizes. Every chunk is one task. Small chunks pay the per-task cost more often: a scene
+   compile for the ground's surfaces, the kernel's per-step dispatch, a Dask round trip. Large
+   chunks give a point fewer tasks to spread over the workers, and leave workers idle while the
+   last ones finish. The pick is the smallest chunk within 2% of the lowest CPU cost on both
+   executors.
 2. The sweep: --points (rows x columns of the grid) x -n pitches with the default chunk, on
    `processes` and on `dask` (LocalCluster on 127.0.0.1), both with --workers (default: all
-   cores). The rate is pitches over the time from the first task to the last row; the wall time
-   also counts starting the pool or the cluster. Target: Dask's overhead <= 10%.
+   cores), each executor started as `ballthrow sweep --executor ...` starts it. Target: Dask's
+   overhead <= 10%.
 
 The pitch is the `fastball` preset (the paper's linear model in the field scene, so the umpire's
 summary and each point's noiseless movement run too) with Gaussian wind, swept over the wind's
-scale and the release height. The load average is printed before and after each run: the
-machine is shared.
+scale and the release height. The load average is printed with each run: the machine is shared.
 """
 
 from __future__ import annotations
@@ -37,6 +44,7 @@ from ballthrow.sweep import CHUNK, Grid, Sweep, parse_grid, write  # noqa: E402
 from ballthrow.sweep.executors import open_executor  # noqa: E402
 
 PITCH = ("fastball", ["model.noise=0.15 N"])
+TICK = os.sysconf("SC_CLK_TCK")
 
 
 def axes(rows: int, cols: int) -> list:
@@ -45,6 +53,33 @@ def axes(rows: int, cols: int) -> list:
 
 def load() -> str:
     return "/".join(f"{x:.1f}" for x in os.getloadavg())
+
+
+def tree_cpu() -> float:
+    """User + system CPU seconds of this process and all its live descendants (Linux /proc)."""
+    stats = {}
+    for d in os.listdir("/proc"):
+        if d.isdigit():
+            try:
+                text = Path(f"/proc/{d}/stat").read_text()
+            except OSError:
+                continue
+            f = text[text.rindex(")") + 2 :].split()
+            stats[int(d)] = (int(f[1]), int(f[11]) + int(f[12]))
+    tree, grew = {os.getpid()}, True
+    while grew:
+        new = {p for p, (ppid, _) in stats.items() if ppid in tree} - tree
+        tree |= new
+        grew = bool(new)
+    return sum(stats[p][1] for p in tree if p in stats) / TICK
+
+
+def measured(sweep: Sweep, out: Path, ex) -> tuple[float, float, str]:  # noqa: ANN001
+    """(pitches/s, CPU s per 10^6 pitches, where) of one sweep on an open executor."""
+    c0 = tree_cpu()
+    r = write(sweep, out, ex.executor, progress=sys.stderr.isatty())
+    cpu = tree_cpu() - c0
+    return r.rate, cpu / r.pitches * 1e6, ex.description
 
 
 def table(title: str, header: tuple[str, ...], rows: list[tuple]) -> None:
@@ -57,50 +92,46 @@ def table(title: str, header: tuple[str, ...], rows: list[tuple]) -> None:
 
 
 def scan(chunks: list[int], points: int, n: int, workers: int, tmp: Path) -> int:
-    base = load_pitch(*PITCH)
-    grid = Grid(base, axes(points // 2, 2))
-    rates: dict[tuple[str, int], float] = {}
-    with open_executor("dask", workers) as dask:
+    grid = Grid(load_pitch(*PITCH), axes(points // 2, 2))
+    res: dict[tuple[str, int], tuple[float, float]] = {}
+    with open_executor("processes", workers) as procs, open_executor("dask", workers) as dask:
         write(Sweep(grid, 1000, 1, 1000), tmp / "warm.csv", dask.executor, progress=False)  # workers load the kernel
-        for _ in range(2):  # best of two, interleaved: the machine is shared
-            for chunk in chunks:
-                for name, ex in (("processes", "processes"), ("dask", dask.executor)):
-                    r = write(Sweep(grid, n, 1, chunk), tmp / f"scan-{name}-{chunk}.csv", ex, workers=workers if
-                              name == "processes" else None, progress=False)  # fmt: skip
-                    rates[name, chunk] = max(rates.get((name, chunk), 0.0), r.rate)
-    best = {e: max(rates[e, c] for c in chunks) for e in ("processes", "dask")}
-    score = {c: min(rates[e, c] / best[e] for e in best) for c in chunks}  # the worse of the two, vs its best
-    table(f"Chunk scan: {len(grid)} points x {n:,} pitches, {workers} workers (pitches/s, best of 2)",
-          ("chunk", "tasks", "processes", "dask", "dask vs processes", "worse of the two vs its best"),
-          [(f"{c:,}", len(grid) * -(-n // c), f"{rates['processes', c]:,.0f}", f"{rates['dask', c]:,.0f}",
-            f"{rates['dask', c] / rates['processes', c]:.1%}", f"{score[c]:.1%}") for c in chunks])  # fmt: skip
-    pick = next((c for c in chunks if score[c] >= 0.97), max(chunks, key=score.get))
-    print(f"\nsmallest chunk within 3% of the best rate on both executors: {pick:,} (default CHUNK = {CHUNK:,})")
+        for chunk in chunks:
+            for name, ex in (("processes", procs), ("dask", dask)):
+                res[name, chunk] = measured(Sweep(grid, n, 1, chunk), tmp / f"scan-{name}-{chunk}.csv", ex)[:2]
+    best = {e: min(res[e, c][1] for c in chunks) for e in ("processes", "dask")}
+    worse = {c: max(res[e, c][1] / best[e] for e in best) for c in chunks}
+    table(f"Chunk scan: {len(grid)} points x {n:,} pitches, {workers} workers, load average {load()}",
+          ("chunk", "tasks", "processes: CPU s / 10^6 pitches", "dask: CPU s / 10^6 pitches",
+           "worse of the two vs its lowest", "processes: pitches/s", "dask: pitches/s"),
+          [(f"{c:,}", len(grid) * -(-n // c), f"{res['processes', c][1]:.1f}", f"{res['dask', c][1]:.1f}",
+            f"+{worse[c] - 1:.1%}", f"{res['processes', c][0]:,.0f}", f"{res['dask', c][0]:,.0f}")
+           for c in chunks])  # fmt: skip
+    pick = next((c for c in chunks if worse[c] <= 1.02), min(chunks, key=worse.get))
+    print(f"\nsmallest chunk within 2% of the lowest CPU cost on both executors: {pick:,} (default CHUNK = {CHUNK:,})")
     return pick
 
 
 def sweep(rows: int, cols: int, n: int, workers: int, tmp: Path) -> None:
-    base = load_pitch(*PITCH)
-    grid = Grid(base, axes(rows, cols))
-    s = Sweep(grid, n, 1, CHUNK)
-    out = []
-    files = {}
+    s = Sweep(Grid(load_pitch(*PITCH), axes(rows, cols)), n, 1, CHUNK)
+    out, files = [], {}
     for name in ("processes", "dask"):
         before = load()
         t0 = time.perf_counter()
-        r = write(s, tmp / f"sweep-{name}.csv", name, workers=workers, progress=sys.stderr.isatty())
-        wall = time.perf_counter() - t0
+        with open_executor(name, workers) as ex:
+            t1 = time.perf_counter()
+            rate, cpu, where = measured(s, tmp / f"sweep-{name}.csv", ex)
+            t2 = time.perf_counter()
+        start_stop = (t1 - t0) + (time.perf_counter() - t2)
         files[name] = (tmp / f"sweep-{name}.csv").read_bytes()
-        out.append((name, r.executor, f"{r.pitches:,}", f"{r.seconds:.1f} s", f"{r.rate:,.0f}", f"{wall:.1f} s",
-                    f"{before} -> {load()}"))  # fmt: skip
-        out[-1] = (*out[-1], r.rate)
-    base_rate = out[0][-1]
-    table(f"Sweep: {len(grid)} points x {n:,} pitches = {s.pitches:,} (chunk {CHUNK:,}, {workers} workers)",
-          ("executor", "ran on", "pitches", "time", "pitches/s", "wall (with start-up)", "load avg 1/5/15 min",
-           "vs processes"),
-          [(*r[:-1], f"{r[-1] / base_rate:.1%}") for r in out])  # fmt: skip
-    overhead = 1 - out[1][-1] / base_rate
-    print(f"\nDask's overhead: {overhead:.1%} (target <= 10%); same file on both: {files['processes'] == files['dask']}")
+        out.append((name, where, rate, cpu, start_stop, f"{before} -> {load()}"))
+    p, d = out
+    table(f"Sweep: {len(s.grid)} points x {n:,} pitches = {s.pitches:,} (chunk {CHUNK:,}, {workers} workers)",
+          ("executor", "ran on", "pitches/s", "CPU s / 10^6 pitches", "start + stop", "load average 1/5/15 min"),
+          [(e, w, f"{r:,.0f}", f"{c:.1f}", f"{t:.1f} s", ld) for e, w, r, c, t, ld in out])  # fmt: skip
+    print(f"\nDask vs processes: {d[2] / p[2]:.1%} of the pitches/s (overhead {1 - d[2] / p[2]:+.1%}; target <= 10%), "
+          f"{d[3] / p[3]:.1%} of the CPU per pitch (overhead {d[3] / p[3] - 1:+.1%}); "
+          f"same file on both: {files['processes'] == files['dask']}")
     print(f"peak RSS of the driver: {resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024:.0f} MiB")
 
 
@@ -112,6 +143,7 @@ def main() -> None:
     ap.add_argument("--workers", type=int, default=os.cpu_count() or 1)
     ap.add_argument("--chunks", default="1024,4096,8192,16384,32768")
     ap.add_argument("--skip-scan", action="store_true")
+    ap.add_argument("--skip-sweep", action="store_true")
     args = ap.parse_args()
     rows, cols = (int(x) for x in args.points.lower().split("x"))
     n, scan_n = args.n, 2**15
@@ -121,7 +153,8 @@ def main() -> None:
     with tempfile.TemporaryDirectory() as tmp:
         if not args.skip_scan:
             scan([int(c) for c in args.chunks.split(",")], 8, scan_n, args.workers, Path(tmp))
-        sweep(rows, cols, n, args.workers, Path(tmp))
+        if not args.skip_sweep:
+            sweep(rows, cols, n, args.workers, Path(tmp))
 
 
 if __name__ == "__main__":
