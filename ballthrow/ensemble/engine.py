@@ -74,14 +74,21 @@ def release_states(pitch: Pitch, n: int, rng: np.random.Generator) -> tuple[np.n
     return r, v, w
 
 
+_GROUNDS: dict[tuple[str, str], tuple] = {}
+
+
 def ground_surfaces(pitch: Pitch) -> tuple[tuple[float, float, float] | None, list[tuple[float, float, float, tuple]]]:
-    """The arena's ground: its own surface's (e, mu, kappa) and its patches (x, y, radius, params)."""
+    """The arena's ground: its own surface's (e, mu, kappa) and its patches (x, y, radius, params).
+    They depend on the arena alone, so the scene is compiled once per arena and ball, not per chunk."""
     from ..scene.assemble import compile_scene
 
-    scene = compile_scene(pitch, instruments=False)
-    own = scene.surface_of[scene.ground_geom] if scene.ground_geom >= 0 else None
-    params = SURFACES.get(own).params if own else None
-    return params, [(x, y, r, SURFACES.get(sf).params) for sf, x, y, r in scene.patches]
+    key = (pitch.scene, pitch.ball.kind)
+    if key not in _GROUNDS:
+        scene = compile_scene(pitch, instruments=False)
+        own = scene.surface_of[scene.ground_geom] if scene.ground_geom >= 0 else None
+        params = SURFACES.get(own).params if own else None
+        _GROUNDS[key] = (params, [(x, y, r, SURFACES.get(sf).params) for sf, x, y, r in scene.patches])
+    return _GROUNDS[key]
 
 
 def run_chunk(pitch: Pitch, n: int, seed: np.random.SeedSequence) -> np.ndarray:
