@@ -15,8 +15,9 @@ pool or the cluster are timed apart):
    sizes. Every chunk is one task. Small chunks pay the per-task cost more often: a scene
    compile for the ground's surfaces, the kernel's per-step dispatch, a Dask round trip. Large
    chunks give a point fewer tasks to spread over the workers, and leave workers idle while the
-   last ones finish. The pick is the smallest chunk within 2% of the lowest CPU cost on both
-   executors.
+   last ones finish. A straight-line fit of CPU per pitch against 1 / chunk gives each
+   executor's cost per task and per pitch; the pick is the smallest chunk whose per-task cost is
+   at most 3% of its task on both.
 2. The sweep: --points (rows x columns of the grid) x -n pitches with the default chunk, on
    `processes` and on `dask` (LocalCluster on 127.0.0.1), both with --workers (default: all
    cores), each executor started as `ballthrow sweep --executor ...` starts it. Target: Dask's
@@ -36,6 +37,8 @@ import sys
 import tempfile
 import time
 from pathlib import Path
+
+import numpy as np
 
 os.environ.setdefault("MUJOCO_GL", "egl")
 
@@ -99,16 +102,27 @@ def scan(chunks: list[int], points: int, n: int, workers: int, tmp: Path) -> int
         for chunk in chunks:
             for name, ex in (("processes", procs), ("dask", dask)):
                 res[name, chunk] = measured(Sweep(grid, n, 1, chunk), tmp / f"scan-{name}-{chunk}.csv", ex)[:2]
-    best = {e: min(res[e, c][1] for c in chunks) for e in ("processes", "dask")}
-    worse = {c: max(res[e, c][1] / best[e] for e in best) for c in chunks}
+    # CPU per pitch = c + a / chunk: a is the per-task cost, c the per-pitch one (least squares over the scan)
+    fit = {}
+    for e in ("processes", "dask"):
+        x = np.array([1.0 / c for c in chunks])
+        y = np.array([res[e, c][1] for c in chunks]) * 1e-6  # CPU s per pitch
+        a, c0 = np.polyfit(x, y, 1)
+        fit[e] = (a, c0)
+    share = {c: max(a / (a + c0 * c) for a, c0 in fit.values()) for c in chunks}
     table(f"Chunk scan: {len(grid)} points x {n:,} pitches, {workers} workers, load average {load()}",
           ("chunk", "tasks", "processes: CPU s / 10^6 pitches", "dask: CPU s / 10^6 pitches",
-           "worse of the two vs its lowest", "processes: pitches/s", "dask: pitches/s"),
+           "per-task cost, fitted (worse of the two)", "processes: pitches/s", "dask: pitches/s"),
           [(f"{c:,}", len(grid) * -(-n // c), f"{res['processes', c][1]:.1f}", f"{res['dask', c][1]:.1f}",
-            f"+{worse[c] - 1:.1%}", f"{res['processes', c][0]:,.0f}", f"{res['dask', c][0]:,.0f}")
+            f"{share[c]:.1%}", f"{res['processes', c][0]:,.0f}", f"{res['dask', c][0]:,.0f}")
            for c in chunks])  # fmt: skip
-    pick = next((c for c in chunks if worse[c] <= 1.02), min(chunks, key=worse.get))
-    print(f"\nsmallest chunk within 2% of the lowest CPU cost on both executors: {pick:,} (default CHUNK = {CHUNK:,})")
+    for e, (a, c0) in fit.items():
+        print(f"\n{e}: {a * 1e3:.1f} ms CPU per task + {c0 * 1e6:.1f} us per pitch", end="")
+    pick = next((c for c in chunks if share[c] <= 0.03), None)
+    said = f"{pick:,}" if pick else f"none of these (the largest, {chunks[-1]:,}, is the nearest)"
+    print(f"\n\nsmallest chunk whose per-task cost is at most 3% of its task on both executors: {said} "
+          f"(default CHUNK = {CHUNK:,})")
+    pick = pick or chunks[-1]
     return pick
 
 

@@ -26,7 +26,7 @@ def _setup(p: argparse.ArgumentParser) -> None:
                    help="processes, or the embedded Dask cluster's workers (default: all cores)")
     p.add_argument("--dashboard", action="store_true", help="embedded Dask cluster: serve its dashboard on "
                    "127.0.0.1:8787")  # fmt: skip
-    p.add_argument("--chunk", type=int, default=None, help="pitches per task (default 8192; part of what the "
+    p.add_argument("--chunk", type=int, default=None, help="pitches per task (default 32768; part of what the "
                    "random streams are: another size, other samples)")  # fmt: skip
     p.add_argument("--resume", action="store_true", help="go on from FILE.checkpoint, left by an interrupted run")
     p.add_argument("--force", action="store_true", help="allow more than 10^6 grid points")

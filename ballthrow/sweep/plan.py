@@ -19,7 +19,7 @@ from ..ensemble.engine import run_chunk
 from ..pitch import Pitch
 from .summary import PointSummary
 
-CHUNK = 8192  # pitches per chunk (benchmarks/sweep.py: how it was chosen)
+CHUNK = 32768  # pitches per task: the per-task cost under 3% of it (benchmarks/sweep.py: how it was chosen)
 
 
 def chunk_seed(seed: int, point: int, chunk: int) -> np.random.SeedSequence:
