@@ -46,12 +46,12 @@ from ballthrow import load_pitch  # noqa: E402
 from ballthrow.sweep import CHUNK, Grid, Sweep, parse_grid, write  # noqa: E402
 from ballthrow.sweep.executors import open_executor  # noqa: E402
 
-PITCH = ("fastball", ["model.noise=0.15 N"])
+PITCH = ("fastball", ["model.noise=0.15 N*s^(1/2)"])
 TICK = os.sysconf("SC_CLK_TCK")
 
 
 def axes(rows: int, cols: int) -> list:
-    return [parse_grid(f"model.noise=0.05N:0.25N:{rows}"), parse_grid(f"release.position[2]=5ft:6.5ft:{cols}")]
+    return [parse_grid(f"model.noise=0.05N*s^(1/2):0.25N*s^(1/2):{rows}"), parse_grid(f"release.position[2]=5ft:6.5ft:{cols}")]
 
 
 def load() -> str:

@@ -10,14 +10,14 @@ import argparse
 import sys
 from collections.abc import Callable, Sequence
 
-from ..errors import BallthrowError, RenderError
+from ..errors import BallthrowError, RenderError, RunError, Terminated
 from ..pitch.loading import load_pitch
 
 EXIT_USAGE = 2
 
 Command = Callable[[argparse.Namespace], int]
 COMMANDS: dict[str, tuple[Callable[[argparse.ArgumentParser], None], Command]] = {}
-COMMAND_MODULES = ("core", "video", "runs", "sweep", "paper")  # ballthrow.cli.<name>, in help order
+COMMAND_MODULES = ("core", "video", "runs", "sweep", "paper", "design", "robots", "play")  # ballthrow.cli.<name>, in help order
 
 
 def command(name: str, setup: Callable[[argparse.ArgumentParser], None]) -> Callable[[Command], Command]:
@@ -28,8 +28,12 @@ def command(name: str, setup: Callable[[argparse.ArgumentParser], None]) -> Call
     return register
 
 
-def add_pitch_args(p: argparse.ArgumentParser) -> None:
-    p.add_argument("pitch", nargs="?", default=None, help="pitch file (.toml) or preset name (default: four-seam)")
+def add_pitch_args(p: argparse.ArgumentParser, many: bool = False) -> None:
+    if many:
+        p.add_argument("pitch", nargs="*", default=[], metavar="PITCH",
+                       help="pitch files (.toml) or preset names (default: four-seam)")  # fmt: skip
+    else:
+        p.add_argument("pitch", nargs="?", default=None, help="pitch file (.toml) or preset name (default: four-seam)")
     p.add_argument(
         "--set",
         dest="overrides",
@@ -41,7 +45,8 @@ def add_pitch_args(p: argparse.ArgumentParser) -> None:
 
 
 def pitch_from(args: argparse.Namespace):  # noqa: ANN201 - Pitch
-    return load_pitch(args.pitch, args.overrides)
+    name = args.pitch if not isinstance(args.pitch, list) else (args.pitch[0] if args.pitch else None)
+    return load_pitch(name, args.overrides)
 
 
 def size_arg(text: str) -> tuple[int, int]:
@@ -81,8 +86,19 @@ def _osmesa_retry(argv: Sequence[str] | None) -> int | None:
     return subprocess.run([sys.executable, "-m", "ballthrow", *args], env=env).returncode
 
 
+EXIT_FAILED = 1  # the run could not finish for a reason outside its inputs (a dead worker, a full disk)
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
+    import signal
+    import threading
+
+    if threading.current_thread() is threading.main_thread():
+        from ..physics.callback import deferring
+
+        signal.signal(signal.SIGTERM, deferring(Terminated))  # unwind like Ctrl-C: atomic outputs are removed
+        signal.signal(signal.SIGINT, deferring(KeyboardInterrupt))
     try:
         return args.func(args)
     except RenderError as e:
@@ -91,14 +107,24 @@ def main(argv: Sequence[str] | None = None) -> int:
             return retried
         print(f"ballthrow: error: {e}", file=sys.stderr)
         return EXIT_USAGE
+    except RunError as e:
+        print(f"ballthrow: error: {e}", file=sys.stderr)
+        return EXIT_FAILED
     except BallthrowError as e:
         print(f"ballthrow: error: {e}", file=sys.stderr)
         return EXIT_USAGE
     except KeyboardInterrupt:
-        print("ballthrow: interrupted", file=sys.stderr)
+        print("ballthrow: interrupted; no partial output was left", file=sys.stderr)
         return 130
+    except Terminated:
+        print("ballthrow: terminated; no partial output was left", file=sys.stderr)
+        return 143
     except BrokenPipeError:  # e.g. `ballthrow simulate | head`
         import os
 
         os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
         return 0
+    except OSError as e:  # a full disk, a vanished directory: one line, and the partial file is gone
+        where = f" ({e.filename})" if e.filename else ""
+        print(f"ballthrow: error: {e.strerror or e}{where}; no partial output was left", file=sys.stderr)
+        return EXIT_FAILED

@@ -51,7 +51,7 @@ def cmd_sweep(args: argparse.Namespace) -> int:
     check_format(args.out)
     base = pitch_from(args)
     check_engine(base)
-    axes = [parse_grid(g) for g in args.grid] + [parse_values(v) for v in args.values]
+    axes = [parse_grid(g, base) for g in args.grid] + [parse_values(v, base) for v in args.values]
     grid = Grid(base, axes, force=args.force)
     sweep = Sweep(grid, args.n, base.sim.seed if args.seed is None else args.seed, args.chunk or CHUNK)
     if args.plot:

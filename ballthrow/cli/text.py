@@ -6,7 +6,7 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from ..units import M_TO_IN, MPS_TO_KMH, MPS_TO_MPH, RADS_TO_RPM
+from ..units import MPS_TO_KMH, MPS_TO_MPH, RADS_TO_RPM
 
 if TYPE_CHECKING:
     from ..throw import Throw
@@ -43,23 +43,11 @@ def text(throw: Throw) -> str:
 
 
 def ensemble_text(pitch, out: dict[str, Any]) -> str:  # noqa: ANN001 - Pitch
+    from ..ensemble.rules import rule_for
+
     lines = [f"ensemble   {pitch.name}: {out['n']} realisations in {out['seconds']:.2f} s "
              f"({out['pitches_per_second']:.0f} pitches/s)"]  # fmt: skip
-    if "strike_probability" in out and out["called"]:
-        p = out["strike_probability"]
-        if p is None:
-            lines.append("plate      no realisation reached the plate")
-        else:
-            lo, hi = out["strike_probability_95"]
-            mx, mz = out["plate_mean"]
-            lines.append(f"strikes    {out['strikes']} of {out['reached_plate']} that reached the plate: "
-                         f"P = {p:.4f} (95% interval {lo:.4f} .. {hi:.4f})")  # fmt: skip
-            cov = out["plate_cov"]
-            if cov is not None:
-                sx, sz = (max(cov[i][i], 0.0) ** 0.5 * M_TO_IN for i in (0, 1))
-                lines.append(
-                    f"plate      mean x {mx * M_TO_IN:+.2f} in, z {mz * M_TO_IN:.2f} in; sd x {sx:.2f} in, z {sz:.2f} in"
-                )
+    lines += rule_for(pitch).text(out)
     mean = out["final_mean"]
     lines.append(
         f"final      mean position {_vec(np.array(mean[:3]), 'm')}, velocity {_vec(np.array(mean[3:]), 'm/s')}"
@@ -71,20 +59,22 @@ def ensemble_text(pitch, out: dict[str, Any]) -> str:  # noqa: ANN001 - Pitch
 
 def movement_table(m: dict[str, Any]) -> str:
     """The Statcast-style numbers of :func:`ballthrow.movement.attach`, as a small table."""
+    from ..baseball.spin import format_axis
 
-    def brk(x: float | None) -> str:
-        return "n/a (the spinless pitch does not reach the plate)" if x is None else f"{x:+7.1f} in"
-
-    axis = "-" if m["spin_axis_deg"] is None else f"{m['spin_axis_deg']:.0f} deg"
+    tilt = "" if m["spin_tilt"] is None else f", tilt {m['spin_tilt']}"
+    axis = "-" if m["spin_axis_deg"] is None else f"{format_axis(m['spin_axis_deg'])} deg"
     rows = [
         ("release speed", f"{m['release_speed_mph']:7.1f} mph"),
         ("plate speed", f"{m['plate_speed_mph']:7.1f} mph"),
         ("flight time", f"{m['flight_time']:7.3f} s"),
-        ("induced vertical break", brk(m["induced_vertical_break_in"])),
-        ("horizontal break", brk(m["horizontal_break_in"])),
+        ("induced vertical break", f"{m['induced_vertical_break_in']:+7.1f} in"),
+        ("horizontal break", f"{m['horizontal_break_in']:+7.1f} in  (+ toward the catcher's right)"),
+        ("vertical drop", f"{m['vertical_drop_in']:7.1f} in  (gravity included)"),
         ("plate_x", f"{m['plate_x_ft']:+7.2f} ft  ({m['plate_x_in']:+6.1f} in)"),
         ("plate_z", f"{m['plate_z_ft']:+7.2f} ft  ({m['plate_z_in']:+6.1f} in)"),
-        ("release spin", f"{m['spin_rate_rpm']:7.0f} rpm, axis {axis}, {100 * m['active_spin']:.0f}% active"),
+        ("release spin", f"{m['spin_rate_rpm']:7.0f} rpm, axis {axis}{tilt} ({m['hand']}HP)"),
+        ("spin efficiency", f"{100 * m['active_spin']:7.0f} %  (gyro degree {m['gyro_degree']:.0f} deg)"),
+        ("Bauer units", f"{m['bauer_units']:7.1f} rpm/mph"),
     ]
-    head = "movement   as Statcast reports it; breaks against the same pitch without spin"
+    head = "movement   as Statcast defines it: against the release line at the plate, gravity's drop removed"
     return "\n".join([head] + [f"  {k:<24}{v}" for k, v in rows])

@@ -11,9 +11,11 @@ simulation leaves nothing behind.
 
 A handler adds to ``qfrc_passive`` (MuJoCo may have put joint damping or fluid forces there),
 never overwrites it. With RK4 MuJoCo calls it four times per step; the random force is drawn
-once per step by the caller and stored in :attr:`PassiveForces.noise` (a world-frame force held
-over the step). An exception inside a force law is kept, not raised into MuJoCo: the caller
-checks :attr:`PassiveForces.error` after each step (see :meth:`PassiveForces.check`)."""
+once per step by the caller and stored in :attr:`PassiveForces.noise` (a world-frame draw held
+over the step, shaped by the law's ``noise_kernel`` where it has one). An exception inside a
+force law is kept, not raised into MuJoCo: the caller checks after each step
+(:meth:`PassiveForces.check`), which also re-raises a Ctrl-C or SIGTERM that arrived while the
+callback ran (ctypes would print it and carry on)."""
 
 from __future__ import annotations
 
@@ -32,13 +34,36 @@ _handlers: dict[int, PassiveForces] = {}  # mjData address -> the simulation's h
 _lock = threading.Lock()
 
 
+_interrupts: list[BaseException] = []  # an interrupt that landed in the dispatcher itself
+
+
 def _dispatch(model: int, data: int) -> None:
-    handler = _handlers.get(data)
-    if handler is not None:
-        handler()
+    try:
+        handler = _handlers.get(data)
+        if handler is not None:
+            handler()
+    except BaseException as e:  # noqa: BLE001 - Ctrl-C or SIGTERM landing here: ctypes would swallow it
+        _interrupts.append(e)
 
 
 _native = _PASSIVE(_dispatch)  # kept alive for the life of the process
+
+
+def deferring(interrupt: type[BaseException]):  # noqa: ANN201 - a signal handler
+    """A signal handler that raises ``interrupt`` (KeyboardInterrupt, Terminated), except while
+    MuJoCo runs the force callback: raised there, ctypes would print it and swallow it, so it is
+    kept and :meth:`PassiveForces.check` raises it as soon as the step returns."""
+
+    def handler(signum: int, frame: Any) -> None:
+        f, depth = frame, 0
+        while f is not None and depth < 6:
+            if f.f_code in _CALLBACK_CODES:
+                _interrupts.append(interrupt())
+                return
+            f, depth = f.f_back, depth + 1
+        raise interrupt()
+
+    return handler
 
 
 def install() -> None:
@@ -68,6 +93,7 @@ class PassiveForces:
         self._qfrc = memoryview(data.qfrc_passive[a : a + 6])
         self._xmat = memoryview(data.xmat[body])
         self._force = law.kernel
+        self._shape = law.noise_kernel  # None: the draw is the force (the paper's)
         self._params = law.params
         self._c = law.torque_coefficient
         self.law = law
@@ -87,6 +113,8 @@ class PassiveForces:
             wz = r6 * bx + r7 * by + r8 * bz
             fx, fy, fz = self._force(vx, vy, vz, wx, wy, wz, self._params)
             nx, ny, nz = self.noise
+            if self._shape is not None and (nx or ny or nz):
+                nx, ny, nz = self._shape(nx, ny, nz, vx, vy, vz, wx, wy, wz, self._params)
             c = self._c
             q = self._qfrc
             q[0] += fx + nx
@@ -95,12 +123,17 @@ class PassiveForces:
             q[3] -= c * bx  # torque -c omega: isotropic, so the same law in the body frame
             q[4] -= c * by
             q[5] -= c * bz
-        except BaseException as e:  # noqa: BLE001 - raised by check() in the caller's thread
+        except Exception as e:  # noqa: BLE001 - raised by check() in the caller's thread
             if self.error is None:
                 self.error = e
+        except BaseException as e:  # noqa: BLE001 - an interrupt: check() re-raises it as it is
+            _interrupts.append(e)
 
     def check(self, t: float) -> None:
-        """Raise the force law's exception, if it had one, as a clear one-line error."""
+        """Re-raise an interrupt that arrived while MuJoCo ran the callback (ctypes would have
+        printed and swallowed it); raise the force law's exception as a clear one-line error."""
+        if _interrupts:
+            raise _interrupts.pop()
         if self.error is not None:
             e = self.error
             raise PhysicsError(
@@ -130,3 +163,6 @@ def _forget(key: int, handler: PassiveForces) -> None:
     with _lock:
         if _handlers.get(key) is handler:
             del _handlers[key]
+
+
+_CALLBACK_CODES = frozenset({_dispatch.__code__, PassiveForces.__call__.__code__})

@@ -7,9 +7,9 @@ Dask), each point reduced by its judges' summaries (:mod:`.summary`) in a fixed 
 from .grid import Axis, Grid, parse_grid, parse_values
 from .plan import CHUNK, chunk_seed
 from .run import Report, Sweep, write
-from .summary import SUMMARIES, Column, HeatMap, PointSummary
+from .summary import SUMMARIES, Column, HeatMap, PointSummary, RuleSummary
 
 __all__ = [
-    "CHUNK", "SUMMARIES", "Axis", "Column", "Grid", "HeatMap", "PointSummary", "Report", "Sweep",
+    "CHUNK", "SUMMARIES", "Axis", "Column", "Grid", "HeatMap", "PointSummary", "Report", "RuleSummary", "Sweep",
     "chunk_seed", "parse_grid", "parse_values", "write",
 ]  # fmt: skip

@@ -17,10 +17,11 @@ import re
 import signal
 import sys
 from collections.abc import Iterator
-from concurrent.futures import Executor, ProcessPoolExecutor
+from concurrent.futures import Executor
 from dataclasses import dataclass
 
 from ..errors import InputError
+from ..workers import process_pool
 
 EXECUTORS = ("processes", "dask")
 DASK_MISSING = "--executor dask needs Dask: pip install 'ballthrow[dask]'"
@@ -32,11 +33,6 @@ class Executors:
     executor: Executor | None  # None: run in this process
     slots: int  # tasks running at once
     description: str
-
-
-def _ignore_sigint() -> None:
-    """Workers leave Ctrl-C to the driver, which cancels their work and shuts them down."""
-    signal.signal(signal.SIGINT, signal.SIG_IGN)
 
 
 @contextlib.contextmanager
@@ -99,7 +95,7 @@ def open_executor(kind: str | Executor = "processes", workers: int | None = None
         if n == 1:
             yield Executors(None, 1, "1 process (this one)")
             return
-        pool = ProcessPoolExecutor(n, initializer=_ignore_sigint)
+        pool = process_pool(n)  # workers leave Ctrl-C to the driver, which cancels their work
         try:
             yield Executors(pool, n, f"{n} processes")
         except BaseException:

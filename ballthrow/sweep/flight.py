@@ -5,24 +5,13 @@ from __future__ import annotations
 
 from typing import Any
 
-import numpy as np
-
+from ..ensemble.engine import Summary
 from ..pitch import Pitch
-from .summary import (
-    NO_JUDGE,
-    SUMMARIES,
-    Column,
-    HeatMap,
-    MomentsPartial,
-    PointSummary,
-    mean_cov_columns,
-    mean_cov_values,
-    moments_of,
-)  # fmt: skip
+from .summary import NO_JUDGE, SUMMARIES, Column, HeatMap, RuleSummary, mean_cov_columns, mean_cov_values
 
 
 @SUMMARIES.register(NO_JUDGE)
-class FlightSummary(PointSummary):
+class FlightSummary(RuleSummary):
     name = NO_JUDGE
     columns = (
         *mean_cov_columns("final_", ("x", "y", "z"), "m", "final position"),
@@ -35,12 +24,5 @@ class FlightSummary(PointSummary):
         HeatMap("t_end", "flight time", unit="s"),
     )
 
-    def reduce(self, pitch: Pitch, rows: np.ndarray) -> MomentsPartial:
-        return MomentsPartial({}, {"final": moments_of(rows[:, 1:4]), "t_end": moments_of(rows[:, 0:1])})
-
-    def merge(self, total: MomentsPartial | None, part: MomentsPartial) -> MomentsPartial:
-        return part if total is None else total.fold(part)
-
-    def values(self, pitch: Pitch, total: MomentsPartial, point: Any) -> dict[str, Any]:
-        t = total.moments["t_end"]
-        return {**mean_cov_values(total.moments["final"], "final_", ("x", "y", "z")), "t_end": float(t.mean[0])}
+    def values(self, pitch: Pitch, total: Summary, point: Any) -> dict[str, Any]:
+        return {**mean_cov_values(total.final, "final_", ("x", "y", "z")), "t_end": float(total.t_end.mean[0])}

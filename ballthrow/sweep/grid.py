@@ -3,9 +3,11 @@
 An axis is ``--grid KEY=START:STOP:COUNT`` (COUNT values from START to STOP, both included,
 evenly spaced in the unit START was typed in) or ``--values KEY=A,B,C``. KEY is any quantity of
 the pitch schema (``release.spin_rate``, ``model.elevation``, ``zone.top``), one component of a
-vector quantity (``model.wind[1]``, ``release.position[2]``), ``release.speed`` (the release
-velocity's magnitude, its direction kept) or, with ``--values``, a name (``sim.integrator``,
-``model.lift_model``). The grid is the product of its axes, first axis slowest.
+vector quantity (``model.wind[1]``, ``release.position[2]``, ``release.aim[0]``),
+``release.speed`` (an aimed release's speed, the aim kept; else the release velocity's magnitude,
+its direction kept) or, with ``--values``, a name (``sim.integrator``, ``model.lift_model``). A
+key whose unit depends on another key (``model.noise``: N s^(1/2) under Wiener scaling, N under
+the paper's) takes the base pitch's. The grid is the product of its axes, first axis slowest.
 
 A grid point's pitch is the base pitch (file or preset, then ``--set``) with one ``--set``-style
 override per key, in SI, applied by :func:`ballthrow.pitch.loading.apply_overrides` and
@@ -27,11 +29,12 @@ import pint
 
 from ..errors import InputError, UnknownNameError
 from ..pitch.loading import apply_overrides
-from ..pitch.schema import SECTIONS, Pitch, choices_of, from_dict
+from ..pitch.schema import SECTIONS, Pitch, choices_of, from_dict, unit_of
 from ..units import registry
 
 MAX_POINTS = 1_000_000  # more needs --force
-DERIVED = {("release", "speed"): "m/s"}  # keys that are not fields: the release velocity's magnitude
+DERIVED = {("release", "speed"): "m/s"}  # swept as the release speed, aimed or not (the field needs an aim)
+VECTOR_KINDS = {"vector": 3, "vector2": 2}  # components of a vector field
 _KEY = re.compile(r"^\s*([A-Za-z_]\w*)\.([A-Za-z_]\w*)(?:\[(\d+)\])?\s*$")
 
 
@@ -49,6 +52,7 @@ class Axis:
     unit: str
     si_unit: str
     names: bool = False  # values are names, not quantities
+    plain: bool = False  # typed as plain numbers: SI in whatever unit the pitch gives the key
 
     def __len__(self) -> int:
         return len(self.values)
@@ -80,14 +84,29 @@ def _target(key: str, flag: str) -> tuple[str, str, int | None, dataclasses.Fiel
     f = fields[name]
     kind = f.metadata["kind"]
     if kind == "int":
-        raise InputError(f"{flag} {key}: the seed is not swept; each grid point gets its own stream from --seed")
-    if kind == "vector" and index is None:
-        raise InputError(f"{flag} {key}: a vector; sweep one component, e.g. {section}.{name}[2]")
-    if kind != "vector" and index is not None:
+        what = "the seed is not swept; each grid point gets its own stream from --seed" if name == "seed" else \
+            "a whole number is not swept; give it with --set"  # fmt: skip
+        raise InputError(f"{flag} {key}: {what}")
+    if kind == "names":
+        raise InputError(f"{flag} {key}: the sweep's ensemble engine flies balls alone; {key} is not swept")
+    if kind == "tilt":
+        raise InputError(f"{flag} {key}: a clock tilt; sweep release.spin_axis instead (Statcast's axis in deg: "
+                         "12:00 = 180, 30 deg an hour, 1:00 = 210)")  # fmt: skip
+    size = VECTOR_KINDS.get(kind)
+    if size and index is None:
+        raise InputError(f"{flag} {key}: a vector; sweep one component, e.g. {section}.{name}[{size - 1}]")
+    if not size and index is not None:
         raise InputError(f"{flag} {key}: {section}.{name} is not a vector, it has no component [{index}]")
-    if index is not None and not 0 <= index <= 2:
-        raise InputError(f"{flag} {key}: a vector's components are [0], [1] and [2]")
+    if size and not 0 <= index < size:
+        raise InputError(f"{flag} {key}: its components are {', '.join(f'[{i}]' for i in range(size))}")
     return section, name, index, f
+
+
+def _si_unit(f: dataclasses.Field | None, section: str, name: str, base: Pitch | None) -> str:
+    """The key's SI unit (the base pitch's, where it depends on other keys of the section)."""
+    if f is None:
+        return DERIVED[(section, name)]
+    return unit_of(f, None if base is None else getattr(base, section))
 
 
 def _quantity(text: str, si_unit: str, where: str) -> tuple[float, pint.Unit | None]:
@@ -126,11 +145,11 @@ def _to_si(mags: np.ndarray, unit: pint.Unit | None, si_unit: str) -> tuple[floa
 
 
 def _unit_text(unit: pint.Unit | None, si_unit: str) -> str:
-    return si_unit if unit is None else f"{unit:~}".replace(" ", "") or si_unit
+    return si_unit if unit is None else f"{unit:~}".replace(" ", "").replace("**", "^") or si_unit
 
 
-def parse_grid(text: str) -> Axis:
-    """``KEY=START:STOP:COUNT``."""
+def parse_grid(text: str, base: Pitch | None = None) -> Axis:
+    """``KEY=START:STOP:COUNT``; ``base``: the pitch swept (for units that depend on its keys)."""
     key, sep, spec = text.partition("=")
     if not sep:
         raise InputError(f"--grid {text!r}: expected KEY=START:STOP:COUNT, e.g. release.spin_rate=1800rpm:2800rpm:11")
@@ -147,7 +166,7 @@ def parse_grid(text: str) -> Axis:
         raise InputError(f"--grid {key}: COUNT must be a whole number, got {parts[2]!r}") from None
     if count < 1:
         raise InputError(f"--grid {key}: COUNT must be at least 1, got {count}")
-    si_unit = f.metadata["unit"] if f is not None else DERIVED[(section, name)]
+    si_unit = _si_unit(f, section, name, base)
     a, ua = _quantity(parts[0], si_unit, f"--grid {key} START")
     b, ub = _quantity(parts[1], si_unit, f"--grid {key} STOP")
     unit = ua or ub
@@ -155,10 +174,10 @@ def parse_grid(text: str) -> Axis:
         b = float(registry().Quantity(b, ub).to(ua).magnitude)
     mags = np.linspace(a, b, count)
     return Axis(key, section, name, index, _to_si(mags, unit, si_unit), tuple(float(x) for x in mags),
-                _unit_text(unit, si_unit), si_unit)  # fmt: skip
+                _unit_text(unit, si_unit), si_unit, plain=unit is None)  # fmt: skip
 
 
-def parse_values(text: str) -> Axis:
+def parse_values(text: str, base: Pitch | None = None) -> Axis:
     """``KEY=A,B,C``: quantities (each with its own unit or none) or names."""
     key, sep, spec = text.partition("=")
     if not sep or not spec.strip():
@@ -174,7 +193,7 @@ def parse_values(text: str) -> Axis:
             if v not in choices:
                 raise UnknownNameError(f"value for --values {key}", v, choices)
         return Axis(key, section, name, None, tuple(items), tuple(items), "", "", names=True)
-    si_unit = f.metadata["unit"] if f is not None else DERIVED[(section, name)]
+    si_unit = _si_unit(f, section, name, base)
     parsed = [_quantity(v, si_unit, f"--values {key}") for v in items]
     unit = next((u for _, u in parsed if u is not None), None)
     si = tuple(_to_si(np.array([m]), u, si_unit)[0] for m, u in parsed)
@@ -184,7 +203,7 @@ def parse_values(text: str) -> Axis:
         shown = tuple(float(registry().Quantity(x, si_unit or "dimensionless").to(unit).magnitude) for x in si)
         # keep exactly what was typed where it was typed in the shown unit
         shown = tuple(m if u == unit else s for (m, u), s in zip(parsed, shown, strict=True))
-    return Axis(key, section, name, index, si, shown, _unit_text(unit, si_unit), si_unit)
+    return Axis(key, section, name, index, si, shown, _unit_text(unit, si_unit), si_unit, plain=unit is None)
 
 
 def si_raw(pitch: Pitch) -> dict[str, Any]:
@@ -221,6 +240,7 @@ class Grid:
                 if (s, f) == (ax.section, field) and (i is None or index is None or i == index):
                     raise InputError(f"sweep: {ax.key} and {key} both change {s}.{f}; sweep it once")
             seen.append((ax.section, field, index, ax.key))
+        axes = [_bind_unit(ax, base, axes) for ax in axes]
         self.base, self.axes = base, axes
         self.shape = tuple(len(a) for a in axes)
         self.size = math.prod(self.shape)
@@ -246,13 +266,19 @@ class Grid:
         out = []
         for ax, k in zip(self.axes, idx, strict=True):
             value = ax.values[k]
-            if (ax.section, ax.field) == ("release", "speed"):
+            if (ax.section, ax.field) == ("release", "speed") and self.base.release.aim is not None:
+                out.append(f"release.speed={_toml(value)}")  # aimed: the aim solves the direction again
+            elif (ax.section, ax.field) == ("release", "speed"):
                 speed, u = self._base_speed
                 if speed == 0:
                     raise InputError("release.speed: the pitch's release velocity is zero, so it has no direction")
                 vectors[("release", "velocity")] = [float(x) for x in u * value]
             elif ax.index is not None:
-                vec = vectors.setdefault((ax.section, ax.field), list(getattr(getattr(self.base, ax.section), ax.field)))
+                given = getattr(getattr(self.base, ax.section), ax.field)
+                if given is None:
+                    raise InputError(f"{ax.key}: the pitch gives no {ax.section}.{ax.field} to change a component of; "
+                                     f"--set {ax.section}.{ax.field}=[...] first")  # fmt: skip
+                vec = vectors.setdefault((ax.section, ax.field), list(given))
                 vec[ax.index] = value
             else:
                 out.append(f"{ax.section}.{ax.field}={_toml(value)}")
@@ -305,6 +331,27 @@ class Grid:
         except InputError as e:
             pairs = [(ax, next(k for k in idx if k is not None))] if ax is not None else zip(self.axes, idx, strict=True)
             raise InputError(f"sweep: at {', '.join(_setting(a, k) for a, k in pairs)}: {e}") from None
+
+
+def _bind_unit(ax: Axis, base: Pitch, axes: list[Axis]) -> Axis:
+    """An axis of a key whose unit depends on others (``unit_by``) in the base pitch's unit:
+    plain numbers take it, quantities must have been read in it (``parse_grid(text, base)``);
+    those other keys are not swept with it."""
+    f = next((f for f in dataclasses.fields(SECTIONS[ax.section]) if f.name == ax.field), None)
+    if f is None or ax.names or "unit_by" not in f.metadata:
+        return ax
+    selectors = tuple(sel for sel, _ in f.metadata["unit_by"])
+    for other in axes:
+        if other.section == ax.section and other.field in selectors:
+            raise InputError(f"sweep: {ax.key}'s unit depends on {other.key}; sweep them in separate sweeps")
+    unit = unit_of(f, getattr(base, ax.section))
+    if unit == ax.si_unit:
+        return ax
+    if ax.plain:
+        return dataclasses.replace(ax, unit=unit, si_unit=unit)
+    given = ", ".join(f"{sel} is {getattr(getattr(base, ax.section), sel)!r}" for sel in selectors)
+    raise InputError(f"{ax.key}: this pitch's {ax.key} is in {unit} ({given}), not {ax.si_unit}; parse the axis "
+                     "with the pitch (parse_grid(text, base))")  # fmt: skip
 
 
 def _setting(ax: Axis, k: int) -> str:

@@ -20,6 +20,7 @@ from ..ensemble.engine import run_chunk
 from ..errors import InputError
 from ..outputs import atomic_path, check_writable
 from ..pitch import Pitch
+from ..workers import BrokenProcessPool, broken
 from .checkpoint import Checkpoint
 from .executors import Executors, open_executor
 from .grid import Grid
@@ -33,6 +34,9 @@ MAX_N = 100_000_000
 
 def check_engine(pitch: Pitch) -> None:
     """What the ensemble engine can integrate (checked at every grid value before running)."""
+    if pitch.robots.use:
+        raise InputError(f"robots.use: the ensemble engine flies balls alone, without robots "
+                         f"({', '.join(pitch.robots.use)}); use `ballthrow catch PITCH -n N` for the catcher")  # fmt: skip
     if pitch.sim.integrator not in ENGINE_INTEGRATORS:
         raise InputError(f"sim.integrator: the ensemble engine runs RK4 or Euler, not {pitch.sim.integrator}")
 
@@ -149,6 +153,8 @@ def rows(sweep: Sweep, ex: Executors, first: int = 0, on_task: Callable[[Task], 
         while pending:
             if (done := consume()) is not None:
                 yield done
+    except BrokenProcessPool as e:  # from result() or from submit(): a worker died
+        raise broken("the sweep", e) from None
     finally:
         for _, f in pending:
             f.cancel()

@@ -1,5 +1,6 @@
 """The umpire's sweep summary (baseball): strike probability with its 95% Wilson interval, where
-the ensemble crosses the front of the plate (mean and covariance), and the movement of the
+the ensemble crosses the front of the plate (mean and covariance), as the umpire's ensemble rule
+summarises them (:class:`ballthrow.baseball.ensemble_rule.UmpireRule`), and the movement of the
 grid point's noiseless pitch (induced vertical and horizontal break, plate speed, flight time)
 from :mod:`ballthrow.baseball.movement`. SI, like every ballthrow CSV; the heat maps show
 inches, mph and probabilities."""
@@ -10,37 +11,32 @@ import dataclasses
 import math
 from typing import Any
 
-import numpy as np
-
-from ..ensemble.engine import BALL, BOUNCED, STRIKE
-from ..ensemble.stats import wilson_interval
+from ..ensemble.engine import Summary
 from ..pitch import Pitch
 from ..units import M_TO_IN, MPS_TO_MPH
 from .summary import (
     SUMMARIES,
     Column,
     HeatMap,
-    MomentsPartial,
-    PointSummary,
+    RuleSummary,
     mean_cov_columns,
     mean_cov_values,
-    moments_of,
+    probability_columns,
+    probability_values,
 )  # fmt: skip
 
 MOVEMENT = ("ivb", "hb", "plate_speed", "flight_time")
 
 
 @SUMMARIES.register("umpire")
-class UmpireSummary(PointSummary):
+class UmpireSummary(RuleSummary):
     name = "umpire"
     columns = (
         Column("called", "int", "", "realisations called a ball or a strike"),
         Column("strikes", "int", "", "called strikes"),
         Column("bounced", "int", "", "balls that touched the ground before the plate"),
         Column("reached_plate", "int", "", "realisations that crossed the front of the plate (bounced ones included)"),
-        Column("strike_probability", "float", "", "strikes / called"),
-        Column("strike_probability_lo", "float", "", "95% Wilson interval, lower end"),
-        Column("strike_probability_hi", "float", "", "95% Wilson interval, upper end"),
+        *probability_columns("strike_probability", "strikes / called"),
         *mean_cov_columns("plate_", ("x", "z"), "m", "plate crossing"),
         Column("ivb", "float", "m", "induced vertical break of the noiseless pitch"),
         Column("hb", "float", "m", "horizontal break of the noiseless pitch"),
@@ -53,18 +49,8 @@ class UmpireSummary(PointSummary):
         HeatMap("ivb", "induced vertical break", M_TO_IN, "in", cmap="PuOr", centre=0.0),
         HeatMap("hb", "horizontal break", M_TO_IN, "in", cmap="PuOr", centre=0.0),
         HeatMap("plate_speed", "plate speed", MPS_TO_MPH, "mph", cmap="viridis"),
-    )
+    )  # fmt: skip
     has_point_task = True
-
-    def reduce(self, pitch: Pitch, rows: np.ndarray) -> MomentsPartial:
-        call = rows[:, 9]
-        strikes, bounced = int((call == STRIKE).sum()), int((call == BOUNCED).sum())
-        crossed = np.isfinite(rows[:, 7])
-        counts = {"strikes": strikes, "bounced": bounced, "called": strikes + int((call == BALL).sum()) + bounced}
-        return MomentsPartial(counts, {"plate": moments_of(rows[crossed][:, 7:9])})
-
-    def merge(self, total: MomentsPartial | None, part: MomentsPartial) -> MomentsPartial:
-        return part if total is None else total.fold(part)
 
     def point(self, pitch: Pitch) -> tuple[float, ...]:
         from ..baseball.movement import movement
@@ -76,18 +62,11 @@ class UmpireSummary(PointSummary):
             return (math.nan,) * len(MOVEMENT)
         return tuple(math.nan if x is None else float(x) for x in (m.ivb, m.hb, m.plate_speed, m.flight_time))
 
-    def values(self, pitch: Pitch, total: MomentsPartial, point: Any) -> dict[str, Any]:
-        called, strikes = total.counts["called"], total.counts["strikes"]
-        lo, hi = wilson_interval(strikes, called)
-        plate = total.moments["plate"]
+    def values(self, pitch: Pitch, total: Summary, point: Any) -> dict[str, Any]:
+        d = self.rule_summary(pitch, total)
         return {
-            "called": called,
-            "strikes": strikes,
-            "bounced": total.counts["bounced"],
-            "reached_plate": plate.n,
-            "strike_probability": strikes / called if called else math.nan,
-            "strike_probability_lo": lo,
-            "strike_probability_hi": hi,
-            **mean_cov_values(plate, "plate_", ("x", "z")),
+            **{k: d[k] for k in ("called", "strikes", "bounced", "reached_plate")},
+            **probability_values("strike_probability", d["strike_probability"], d["strike_probability_95"]),
+            **mean_cov_values(total.crossing, "plate_", ("x", "z")),
             **dict(zip(MOVEMENT, point, strict=True)),
         }

@@ -13,7 +13,7 @@ from ballthrow import load_pitch
 from ballthrow.cli import main
 from ballthrow.sweep import Grid, Sweep, parse_grid, write
 
-SWEEP = ["four-seam", "--set", "model.noise=0.1 N", "-n", "600", "--chunk", "300"]
+SWEEP = ["four-seam", "--set", "model.noise=0.1 N*s^(1/2)", "-n", "600", "--chunk", "300"]
 
 
 @pytest.mark.parametrize(
@@ -75,7 +75,7 @@ def test_sweep_writes_the_table_and_the_heat_map(tmp_path, capsys):
     assert sorted(p.name for p in tmp_path.iterdir()) == ["four-seam-sweep.png", "s.csv"]
 
 
-INTERRUPT_AXES = ["model.noise=0.05N:0.2N:4", "release.spin_rate=1800rpm:2600rpm:4"]
+INTERRUPT_AXES = ["model.noise=0.05N*s^(1/2):0.2N*s^(1/2):4", "release.spin_rate=1800rpm:2600rpm:4"]
 
 
 @pytest.mark.parametrize("executor", ["processes", "dask"])
@@ -107,7 +107,7 @@ def test_ctrl_c_leaves_no_output_and_resume_finishes_the_same_file(tmp_path, exe
     assert r.returncode == 0, r.stderr
     assert f"{done} from the checkpoint" in r.stdout
     reference = tmp_path / "ref.csv"
-    base = load_pitch("four-seam", ["model.noise=0.1 N"])
+    base = load_pitch("four-seam", ["model.noise=0.1 N*s^(1/2)"])
     write(Sweep(Grid(base, [parse_grid(g) for g in INTERRUPT_AXES]), 600, 0, 300), reference, workers=2)
     assert out.read_bytes() == reference.read_bytes()
     assert sorted(p.name for p in tmp_path.iterdir()) == ["int.csv", "ref.csv"]

@@ -111,17 +111,20 @@ def test_spin_decay_exponential_and_direction_kept(tumbling):
 
 
 def test_paper_fig13_same_for_K20_and_K100():
-    """The paper: at fixed t_max = 10 s the results do not change for K >= 20."""
+    """The paper: at fixed t_max = 10 s the results do not change for K >= 20. They do not: on a
+    220 m path K = 20 is 1.6 mm off a 1 ms run and K = 100 2.5 um, RK4's fourth order (the error
+    shrinks 5^4 = 625 times for 5 times smaller steps); the end points 1.8 mm apart (README)."""
     runs = {K: simulate(load_pitch("paper-fig13", [f"sim.timestep={10.0 / K}"])) for K in (20, 100)}
     fine = simulate(load_pitch("paper-fig13", ["sim.timestep=0.001"]))
-    scale = np.abs(fine.position).max()
+    assert np.abs(fine.position).max() > 200
+    err = {}
     for K, tr in runs.items():
         idx = np.round(tr.t / 0.001).astype(int)
-        err = np.abs(tr.position - fine.position[idx]).max()
-        assert err < 2e-3 * scale, (K, err, scale)
+        err[K] = np.abs(tr.position - fine.position[idx]).max()
+    assert err[20] < 2e-3 and err[100] < 4e-6, err
+    assert 300 < err[20] / err[100] < 1200  # fourth order
     a, b = runs[20], runs[100]
-    common = np.round(a.t / 0.1).astype(int)
-    assert np.abs(a.position - b.position[common]).max() < 2e-3 * scale
+    assert np.linalg.norm(a.position[-1] - b.position[-1]) < 2e-3
 
 
 def test_same_seed_same_bits_different_seed_differs():
@@ -150,6 +153,22 @@ def test_wiener_noise_ornstein_uhlenbeck_variance(h):
     sd_of_var = exact * math.sqrt(2 / samples.size)
     assert abs(var - exact) < 4 * sd_of_var, (var, exact)
     assert abs(samples.mean()) < 4 * math.sqrt(exact / samples.size)
+
+
+def test_the_noise_scale_has_the_unit_of_its_scaling():
+    """Wiener: the held force is gamma N(0,1)/sqrt(h), so gamma is N s^(1/2); the paper's
+    dB = h N(0,1) holds gamma N(0,1) itself: N. A force given for a Wiener gamma is an error."""
+    from ballthrow.errors import InputError
+    from ballthrow.pitch import from_dict, schema
+
+    assert from_dict({"model": {"noise": "0.15 N*s^(1/2)"}}).model.noise == pytest.approx(0.15)
+    assert from_dict({"model": {"noise": "3000 dyn", "noise_scaling": "paper"}}).model.noise == pytest.approx(0.03)
+    assert from_dict({"model": {"noise": 0.2}}).model.noise == 0.2  # plain numbers are SI in either
+    with pytest.raises(InputError, match=r"model.noise: '0.1 N' has the wrong dimension.*N s\^\(1/2\) with noise_scaling = wiener"):
+        from_dict({"model": {"noise": "0.1 N"}})
+    with pytest.raises(InputError, match="model.noise"):
+        from_dict({"model": {"noise": "0.1 N*s^(1/2)", "noise_scaling": "paper"}})
+    assert schema()["model"]["noise"]["unit"] == "N*s^(1/2)"
 
 
 def test_paper_noise_scaling_depends_on_step():

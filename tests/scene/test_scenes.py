@@ -10,7 +10,7 @@ import pytest
 from ballthrow import UnknownNameError, load_pitch, simulate
 from ballthrow.scene.assemble import compile_scene
 from ballthrow.scene.entity import models_dir
-from ballthrow.scene.registry import ARENAS, BALLS
+from ballthrow.scene.registry import ACTORS, ARENAS, BALLS, PROPS, ROBOTS
 
 ENTITIES = sorted(p for p in Path(models_dir()).rglob("*.xml") if "<mujoco model=" in p.read_text())
 
@@ -33,15 +33,20 @@ def test_entity_compiles_and_steps_alone(path):
 
 
 def test_every_entity_file_is_known():
-    from ballthrow.baseball.umpire import ZONE
+    from ballthrow.judges import JUDGES
 
-    known = {ARENAS.get(n).mjcf for n in ARENAS.names()} | {BALLS.get(n).mjcf for n in BALLS.names()} | {ZONE.mjcf}
+    arenas = [ARENAS.get(n) for n in ARENAS.names()]
+    known = {a.mjcf for a in arenas} | {part.entity.mjcf for a in arenas for part in a.parts}
+    known |= {BALLS.get(n).mjcf for n in BALLS.names()} | {ROBOTS.get(n).mjcf for n in ROBOTS.names()}
+    known |= {e.mjcf for n in JUDGES.names() for e in JUDGES.get(n).entities}
+    known |= {ACTORS.get(n).entity.mjcf for n in ACTORS.names()} | {PROPS.get(n).mjcf for n in PROPS.names()}
     assert {str(p.relative_to(models_dir())) for p in ENTITIES} == known
 
 
 @pytest.mark.parametrize("scene", ARENAS.names())
 def test_composed_scene_steps_without_warnings(scene):
-    p = load_pitch("four-seam", [f"scene={scene!r}"]) if scene != "free" else load_pitch("paper-fig13")
+    presets = {"free": "paper-fig13", "penalty": "free-kick-curl"}  # a scene with everything in it
+    p = load_pitch(presets[scene]) if scene in presets else load_pitch("four-seam", [f"scene={scene!r}"])
     s = compile_scene(p)
     names = [s.model.geom(i).name for i in range(s.model.ngeom)]
     assert "ball/ball" in names  # the ball is attached with its prefix
@@ -82,7 +87,7 @@ def test_field_dimensions():
     # the ball
     assert model.body_mass[ids.ball_body] == pytest.approx(0.145)
     assert model.geom_size[ids.ball_geom][0] == pytest.approx(0.0369)
-    for cam in ("catcher", "side", "pitcher", "overhead", "ball/ball_track"):
+    for cam in ("catcher", "side", "pitcher", "overhead", "broadcast", "ball/ball_track"):
         assert mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_CAMERA, cam) >= 0
     assert model.vis.global_.offwidth >= 1280 and model.vis.global_.offheight >= 720
 
@@ -116,7 +121,43 @@ def test_free_space_has_no_ground():
 
 
 def test_unknown_scene_lists_valid_names():
-    with pytest.raises(UnknownNameError, match="field, free"):
+    with pytest.raises(UnknownNameError, match="field, free, penalty"):
         load_pitch("four-seam", ["scene='moon'"])
-    with pytest.raises(UnknownNameError, match="baseball"):
+    with pytest.raises(UnknownNameError, match="baseball, soccer"):
         load_pitch("four-seam", ["ball.kind='cricket'"])
+
+
+def test_the_pitcher_delivers_from_the_rubber_to_a_release_point():
+    """The pitcher prop: his delivery's keyframes interpolate smoothly (no body jumps more than
+    a 100 mph hand would in a frame), and at the release keyframe his hand holds the ball about
+    where a right-hander's four-seamer is released (the page moves him the rest of the way)."""
+    import mujoco as mj
+
+    prop = PROPS.get("pitcher")
+    model = prop.compiled()
+    a = prop.animation(model, mj.MjData(model))
+    assert a["frames"] == round(a["duration"] * a["fps"]) + 1 and 0 < a["release_t"] < a["duration"]
+    for poses in a["bodies"].values():
+        xyz = np.asarray(poses).reshape(-1, 7)[:, :3]
+        assert np.linalg.norm(np.diff(xyz, axis=0), axis=1).max() < 45.0 / a["fps"]
+    release = np.array(load_pitch("four-seam").release.position)
+    assert np.linalg.norm(np.array(a["release_hand"]) - release) < 0.3
+    feet = [model.body(n).id for n in ("r_shin", "l_shin")]
+    data = mj.MjData(model)
+    data.qpos[:] = model.key_qpos[0]
+    mj.mj_kinematics(model, data)
+    assert all(abs(data.xpos[b][1] - 18.5166) < 0.3 for b in feet)  # set: on the rubber
+
+
+def test_the_batter_silhouette_stands_in_only_where_no_robot_does():
+    bare = compile_scene(load_pitch("four-seam")).model
+    names = {bare.geom(i).name for i in range(bare.ngeom)}
+    assert "silhouette/helmet" in names
+    data = mujoco.MjData(bare)
+    mujoco.mj_forward(bare, data)
+    feet = data.geom_xpos[bare.geom("silhouette/foot_front").id]
+    assert 0.6 < feet[0] < 1.2 and abs(feet[1] - 0.62) < 0.01  # in the left-handed batter's box
+    assert not any((bare.geom_contype[i] or bare.geom_conaffinity[i]) for i in range(bare.ngeom)
+                   if bare.geom(i).name.startswith("silhouette/"))  # fmt: skip
+    robots = compile_scene(load_pitch("robot-batter")).model
+    assert not any(robots.geom(i).name.startswith("silhouette/") for i in range(robots.ngeom))

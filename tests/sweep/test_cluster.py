@@ -14,7 +14,7 @@ from ballthrow.sweep import Grid, Sweep, parse_grid, parse_values, write
 
 AXES = ["release.spin_axis=150deg:210deg:3"]
 VALUES = ["model.elevation=0ft,5200ft"]
-PITCH = ["four-seam", "--set", "model.noise=0.1 N", "--set", "scatter.speed=1 mph"]
+PITCH = ["four-seam", "--set", "model.noise=0.1 N*s^(1/2)", "--set", "scatter.speed=1 mph"]
 N, CHUNK, SEED = 1200, 500, 3
 
 

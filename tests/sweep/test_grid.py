@@ -41,7 +41,7 @@ def test_values_quantities_and_names():
 
 
 def test_each_point_is_the_pitch_the_same_set_overrides_give():
-    base = load_pitch("four-seam", ["model.noise=0.1 N"])
+    base = load_pitch("four-seam", ["model.noise=0.1 N*s^(1/2)"])
     axes = [parse_grid("release.spin_rate=1800rpm:2800rpm:3"), parse_grid("model.wind[1]=-10mph:10mph:2"),
             parse_values("model.lift_model=nathan,sawicki"), parse_grid("release.speed=85mph:95mph:2")]  # fmt: skip
     grid = Grid(base, axes)
@@ -51,7 +51,7 @@ def test_each_point_is_the_pitch_the_same_set_overrides_give():
     speed = 85 * MPH
     v = base.release.velocity
     scale = speed / math.sqrt(sum(x * x for x in v))
-    expected = load_pitch("four-seam", ["model.noise=0.1 N", "release.spin_rate=2800 rpm", "model.wind=[0, 10, 0] mph",
+    expected = load_pitch("four-seam", ["model.noise=0.1 N*s^(1/2)", "release.spin_rate=2800 rpm", "model.wind=[0, 10, 0] mph",
                                         "model.lift_model=sawicki",
                                         f"release.velocity=[{v[0] * scale}, {v[1] * scale}, {v[2] * scale}]"])  # fmt: skip
     p = grid.pitch(i)
@@ -75,7 +75,7 @@ def test_a_vector_component_keeps_the_others():
     "make, needle",
     [
         (lambda: parse_grid("release.spinrate=1:2:3"), "valid: active_spin"),
-        (lambda: parse_grid("relase.spin_rate=1:2:3"), "valid: ball, model"),
+        (lambda: parse_grid("relase.spin_rate=1:2:3"), "valid: ball, keeper, model"),
         (lambda: parse_grid("release.spin_rate=1800rpm:2800rpm:0"), "COUNT must be at least 1"),
         (lambda: parse_grid("release.spin_rate=1800rpm:2800rpm:2.5"), "COUNT must be a whole number"),
         (lambda: parse_grid("release.spin_rate=1800ft:2800rpm:3"), "wrong dimension"),
@@ -83,7 +83,16 @@ def test_a_vector_component_keeps_the_others():
         (lambda: parse_grid("release.spin_rate=1800rpm:2800rpm"), "START:STOP:COUNT"),
         (lambda: parse_grid("release.spin_rate=nan:1:2"), "not a finite number"),
         (lambda: parse_grid("model.wind=0:1:2"), "sweep one component"),
-        (lambda: parse_grid("model.wind[3]=0:1:2"), "components are [0], [1] and [2]"),
+        (lambda: parse_grid("model.wind[3]=0:1:2"), "components are [0], [1], [2]"),
+        (lambda: parse_grid("release.aim[2]=0:1:2"), "components are [0], [1]"),
+        (lambda: parse_values("robots.use=catcher"), "flies balls alone"),
+        (lambda: parse_values("release.spin_tilt=12:00,1:30"), "sweep release.spin_axis instead"),
+        (lambda: Grid(load_pitch("four-seam"), [parse_grid("release.aim[0]=0:0.2:2")]).pitch(0), "--set release.aim"),
+        (lambda: Grid(load_pitch("four-seam"), [parse_grid("model.noise=0:1:2"),
+                                                parse_values("model.noise_scaling=wiener,paper")]), "unit depends on"),
+        (lambda: Grid(load_pitch("four-seam", ["model.noise_scaling='paper'"]), [parse_grid("model.noise=0:1N*s^(1/2):2")]),
+         "model.noise is in N (noise_spectrum is 'white', noise_scaling is 'paper')"),
+        (lambda: parse_grid("model.noise=0.1N:0.2N:2", load_pitch("four-seam")), "N*s^(1/2)"),
         (lambda: parse_grid("model.drag[1]=0:1:2"), "not a vector"),
         (lambda: parse_grid("sim.integrator=0:1:2"), "--values sim.integrator"),
         (lambda: parse_grid("sim.seed=0:1:2"), "--seed"),
@@ -113,3 +122,23 @@ def test_force_allows_a_big_grid_and_combinations_are_checked():
     grid = Grid(load_pitch("four-seam"), [parse_grid("zone.bottom=0.3:1.0:4"), parse_grid("zone.top=0.9:1.3:2")])
     with pytest.raises(InputError, match="at zone.bottom=1 m, zone.top=0.9 m: zone.top"):
         grid.check()
+
+
+def test_a_key_whose_unit_depends_on_another_takes_the_pitchs():
+    """model.noise is in N s^(1/2) under Wiener scaling (the default) and in N under the paper's."""
+    paper = load_pitch("four-seam", ["model.noise_scaling='paper'"])
+    ax = parse_grid("model.noise=0.1N:0.2N:2", paper)
+    assert ax.si_unit == "N" and Grid(paper, [ax]).pitch(1).model.noise == pytest.approx(0.2)
+    plain = Grid(paper, [parse_grid("model.noise=0.1:0.2:2")])  # plain numbers: SI in the pitch's unit
+    assert plain.axes[0].si_unit == "N" and plain.pitch(0).model.noise == 0.1
+    wiener = parse_grid("model.noise=0.1N*s^(1/2):0.2N*s^(1/2):2", load_pitch("four-seam"))
+    assert wiener.si_unit == "N*s^(1/2)" and Grid(load_pitch("four-seam"), [wiener]).pitch(1).model.noise == 0.2
+
+
+def test_an_aimed_release_keeps_its_aim_as_its_speed_is_swept():
+    base = load_pitch("penalty-top-corner")
+    grid = Grid(base, [parse_grid("release.speed=80km/h:110km/h:2"), parse_values("release.aim[1]=1.0,2.2")])
+    for i, (kmh, z) in enumerate([(80, 1.0), (80, 2.2), (110, 1.0), (110, 2.2)]):
+        p = grid.pitch(i)
+        assert p.release.aim == (base.release.aim[0], z) and p.release.speed == pytest.approx(kmh / 3.6)
+        assert math.hypot(*p.release.velocity) == pytest.approx(kmh / 3.6, rel=1e-12)

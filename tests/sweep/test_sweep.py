@@ -64,7 +64,7 @@ def test_strike_probability_across_the_zone_edge_is_the_normal_cdf(tmp_path):
         assert float(r["plate_cov_xx"]) == pytest.approx(sigma**2, rel=4 * math.sqrt(2 / n))
         assert float(r["plate_cov_zz"]) == pytest.approx(sigma**2, rel=4 * math.sqrt(2 / n))
         assert abs(float(r["plate_cov_xz"])) < 4 * sigma**2 / math.sqrt(n)
-        assert float(r["ivb"]) == 0.0 and float(r["hb"]) == 0.0  # no spin: no break
+        assert float(r["ivb"]) == pytest.approx(0.0, abs=1e-12) and float(r["hb"]) == pytest.approx(0.0, abs=1e-12)
         assert float(r["plate_speed"]) == pytest.approx(SPEED, rel=1e-9)
         assert float(r["flight_time"]) == pytest.approx(T, rel=1e-9)
 
@@ -72,7 +72,7 @@ def test_strike_probability_across_the_zone_edge_is_the_normal_cdf(tmp_path):
 def test_plate_variance_grows_as_the_noise_squared(tmp_path):
     T = (Y0 - PLATE_FRONT_Y) / SPEED
     n = 3000
-    out, _ = run(tmp_path, "noise.csv", straight(), [parse_grid("model.noise=0.05N:0.2N:4")], n, workers=1)
+    out, _ = run(tmp_path, "noise.csv", straight(), [parse_grid("model.noise=0.05N*s^(1/2):0.2N*s^(1/2):4")], n, workers=1)
     for r in table(out):
         var = (float(r["model.noise"]) / M) ** 2 * T**3 / 3
         assert float(r["plate_cov_xx"]) == pytest.approx(var, rel=4 * math.sqrt(2 / n))
@@ -80,7 +80,7 @@ def test_plate_variance_grows_as_the_noise_squared(tmp_path):
 
 def test_a_point_is_the_ensemble_of_its_pitch_with_its_seeds(tmp_path):
     base = load_pitch("wild-wind", ["scatter.speed=1 mph"])
-    axes = [parse_grid("model.noise=0.05N:0.15N:2"), parse_values("model.drag=0.01,0.03")]
+    axes = [parse_grid("model.noise=0.05N*s^(1/2):0.15N*s^(1/2):2"), parse_values("model.drag=0.01,0.03")]
     n, chunk = 2500, 1000
     out, _ = run(tmp_path, "ens.csv", base, axes, n, chunk=chunk, seed=7, workers=2)
     grid = Grid(base, axes)
@@ -98,20 +98,24 @@ def test_a_point_is_the_ensemble_of_its_pitch_with_its_seeds(tmp_path):
 
 
 def test_movement_of_each_point_is_the_noiseless_pitchs(tmp_path):
-    """Backspin (axis 180) rises, pure sidespin (90, 270) breaks sideways as much, and no spin
-    does not break; each value is the movement module's for that grid point's calm pitch."""
-    base = load_pitch("four-seam", ["model.noise=0.2 N", "release.active_spin=1"])
+    """Statcast's break (against the release line, gravity's drop taken out): without spin only
+    the drag's push on the bent path is left, the same at every axis (under an inch up, none
+    sideways); backspin (axis 180) rises, pure sidespin (90, 270) breaks sideways as much and
+    barely up. Each value is the movement module's for that grid point's calm pitch."""
+    base = load_pitch("four-seam", ["model.noise=0.2 N*s^(1/2)", "release.active_spin=1"])
     axes = [parse_values("release.spin_axis=90,180,270"), parse_values("release.spin_rate=0rpm,2300rpm")]
     out, _ = run(tmp_path, "mv.csv", base, axes, 1, workers=1)
     rows = table(out)
     by = {(float(r["release.spin_axis"]), float(r["release.spin_rate [rpm]"])): r for r in rows}
     inch = 0.0254
-    ivb180, hb90, hb270 = (float(by[k][c]) for k, c in (((180, 2300), "ivb"), ((90, 2300), "hb"), ((270, 2300), "hb")))
-    assert ivb180 > 15 * inch
-    assert hb90 == pytest.approx(-hb270, abs=0.3 * inch) and abs(hb90) == pytest.approx(ivb180, abs=1.0 * inch)
-    assert abs(float(by[(90, 2300)]["ivb"])) < 1.0 * inch and abs(float(by[(180, 2300)]["hb"])) < 0.5 * inch
+    drag = float(by[(90, 0)]["ivb"])
+    assert 0.3 * inch < drag < 1.5 * inch
     for axis in (90, 180, 270):
-        assert float(by[(axis, 0)]["ivb"]) == 0.0 and float(by[(axis, 0)]["hb"]) == 0.0
+        assert float(by[(axis, 0)]["ivb"]) == drag and abs(float(by[(axis, 0)]["hb"])) < 1e-9
+    ivb180, hb90, hb270 = (float(by[k][c]) for k, c in (((180, 2300), "ivb"), ((90, 2300), "hb"), ((270, 2300), "hb")))
+    assert ivb180 - drag > 15 * inch
+    assert hb90 == pytest.approx(-hb270, abs=0.3 * inch) and abs(hb90) == pytest.approx(ivb180 - drag, abs=1.0 * inch)
+    assert abs(float(by[(90, 2300)]["ivb"]) - drag) < 0.5 * inch and abs(float(by[(180, 2300)]["hb"])) < 0.5 * inch
     grid = Grid(base, axes)
     p = grid.pitch(3)  # axis 180, 2300 rpm
     m = movement(simulate(p.replace(model=p.model.__class__(**{**p.model.__dict__, "noise": 0.0}))))
@@ -134,7 +138,7 @@ SAME_BYTES_AXES = ("release.spin_rate=1800rpm:2600rpm:3", "model.wind[0]=-5mph:5
 
 
 def same_bytes_sweep():
-    base = load_pitch("four-seam", ["model.noise=0.1 N", "scatter.spin=100 rpm"])
+    base = load_pitch("four-seam", ["model.noise=0.1 N*s^(1/2)", "scatter.spin=100 rpm"])
     return base, [parse_grid(a) for a in SAME_BYTES_AXES]
 
 
@@ -210,4 +214,4 @@ def test_memory_holds_the_window_not_the_samples(tmp_path):
     p = load_pitch("wild-wind")
     parts = chunk_task(p, 8192, 0, 0, 0, tuple(summaries_for(p)))
     assert len(pickle.dumps(parts)) < 2000
-    assert np.isfinite(parts[0].moments["plate"].mean).all()
+    assert parts[0].n == 8192 and np.isfinite(parts[0].crossing.mean).all()
