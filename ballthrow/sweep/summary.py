@@ -89,7 +89,7 @@ class PointSummary(ABC):
 
 
 SUMMARIES: Registry[type[PointSummary]] = Registry(
-    "sweep summary", modules=("ballthrow.sweep.flight", "ballthrow.sweep.umpire")
+    "sweep summary", modules=("ballthrow.sweep.flight", "ballthrow.sweep.umpire", "ballthrow.sweep.goal")
 )
 
 
