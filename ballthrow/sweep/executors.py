@@ -4,7 +4,9 @@
   this process.
 - ``dask``: an embedded ``LocalCluster`` bound to 127.0.0.1 (the dashboard only when asked), or,
   with a scheduler address, an existing cluster. Dask is an optional extra:
-  ``pip install 'ballthrow[dask]'``.
+  ``pip install 'ballthrow[dask]'``. The embedded cluster runs with :func:`dask_config`: the
+  settings that bring its CPU per pitch within a few percent of the process pool's
+  (``benchmarks/sweep_dask.py`` measures each).
 
 Each is a context manager yielding an :class:`Executors` (the executor, None for in-process,
 and how many tasks it runs at once), and always shuts down what it started."""
@@ -74,6 +76,51 @@ def check(kind: str, workers: int | None, scheduler: str | None, dashboard: bool
                 raise InputError("--dashboard needs bokeh: pip install bokeh") from None
 
 
+def dask_config() -> dict[str, object]:
+    """The embedded cluster's Dask settings, and why (docs/sweep.md has the measurements):
+
+    - the nanny's ``MALLOC_TRIM_THRESHOLD_=65536`` is not set in the workers: setting any malloc
+      threshold turns off glibc's dynamic mmap threshold, so each of a chunk's arrays over
+      128 KiB (a 32,768-pitch chunk allocates thousands per task) would be mmapped and unmapped
+      afresh, a page fault per page touched: +9% CPU per pitch here. Sweep workers hold a few
+      kB between tasks; they have no memory to trim;
+    - the workers' statistical profiler is off: a thread that wakes every 10 ms to take the GIL
+      and walk every thread's stack, while the task's Python loop wants the GIL each step;
+    - the timers every process runs while idle tick less often: the event loop's health check
+      (20 ms -> 1 s), the system monitor (0.5 s -> 10 s; it feeds the dashboard) and the nannies'
+      memory check of their workers (0.1 s -> 1 s): idle, the cluster then burns 1% of a core
+      instead of 6%."""
+    return {
+        "distributed.nanny.pre-spawn-environ.MALLOC_TRIM_THRESHOLD_": None,
+        "distributed.worker.profile.enabled": False,
+        **TIMERS,
+    }
+
+
+TIMERS = {
+    "distributed.admin.tick.interval": "1s",
+    "distributed.admin.system-monitor.interval": "10s",
+    "distributed.worker.memory.monitor-interval": "1s",
+}
+DASK_TIMERS = {  # Dask's own defaults (benchmarks/sweep_dask.py compares them)
+    "distributed.admin.tick.interval": "20ms",
+    "distributed.admin.system-monitor.interval": "500ms",
+    "distributed.worker.memory.monitor-interval": "100ms",
+}
+
+
+@contextlib.contextmanager
+def _environ_kept() -> Iterator[None]:
+    """Nannies write their workers' environment into this process's too (Dask: 'even if this
+    means poisoning the process running the Nanny'): put it back once they have started."""
+    saved = dict(os.environ)
+    try:
+        yield
+    finally:
+        os.environ.clear()
+        os.environ.update(saved)
+
+
 def slots_of(executor: Executor) -> int:
     """How many tasks an executor runs at once (a Dask client's: its workers' threads)."""
     client = getattr(executor, "_client", None)
@@ -84,8 +131,11 @@ def slots_of(executor: Executor) -> int:
 
 @contextlib.contextmanager
 def open_executor(kind: str | Executor = "processes", workers: int | None = None, scheduler: str | None = None,
-                  dashboard: bool = False, tasks: int | None = None) -> Iterator[Executors]:  # fmt: skip
-    """``kind`` is a name, or an executor of the caller's, used as it is and left open."""
+                  dashboard: bool = False, tasks: int | None = None, config: dict | None = None,
+                  cluster: dict | None = None) -> Iterator[Executors]:  # fmt: skip
+    """``kind`` is a name, or an executor of the caller's, used as it is and left open. For the
+    embedded Dask cluster, ``config`` replaces :func:`dask_config` and ``cluster`` adds
+    ``LocalCluster`` keywords (``benchmarks/sweep_dask.py`` compares set-ups with them)."""
     if isinstance(kind, Executor):
         yield Executors(kind, slots_of(kind), f"{type(kind).__name__} ({slots_of(kind)} at once)")
         return
@@ -103,10 +153,11 @@ def open_executor(kind: str | Executor = "processes", workers: int | None = None
             raise
         pool.shutdown(wait=True)
         return
-    yield from _dask(workers, scheduler, dashboard)
+    yield from _dask(workers, scheduler, dashboard, dask_config() if config is None else config, cluster or {})
 
 
-def _dask(workers: int | None, scheduler: str | None, dashboard: bool) -> Iterator[Executors]:
+def _dask(workers: int | None, scheduler: str | None, dashboard: bool, config: dict, options: dict) -> Iterator[Executors]:
+    import dask
     from distributed import Client, LocalCluster
 
     cluster = None
@@ -117,9 +168,12 @@ def _dask(workers: int | None, scheduler: str | None, dashboard: bool) -> Iterat
             raise InputError(f"--scheduler: cannot reach the Dask scheduler at {scheduler} ({e})") from None
     else:
         n = workers or os.cpu_count() or 1
-        with _sigint_ignored():
-            cluster = LocalCluster(n_workers=n, threads_per_worker=1, processes=True, host="127.0.0.1",
-                                   dashboard_address="127.0.0.1:8787" if dashboard else None)  # fmt: skip
+        # one single-threaded worker process per core: the kernel releases the GIL, but the
+        # step loop around it is Python, and two threads of one process take turns at it
+        kw = dict(n_workers=n, threads_per_worker=1, processes=True, host="127.0.0.1",
+                  dashboard_address="127.0.0.1:8787" if dashboard else None) | options  # fmt: skip
+        with _sigint_ignored(), _environ_kept(), dask.config.set(config):
+            cluster = LocalCluster(**kw)
         client = Client(cluster)
         if dashboard:
             print(f"ballthrow: Dask dashboard at {client.dashboard_link}", file=sys.stderr)
