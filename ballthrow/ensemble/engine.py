@@ -250,6 +250,27 @@ class Summary:
             self.plot_points.append(rows[crossed][: self.plot_cap - have, 7:9])
             self.plot_calls.append(code[crossed][: self.plot_cap - have])
 
+    def merge(self, other: Summary) -> Summary:
+        """Fold in the summary of the next chunks (the same as :meth:`add` of their rows, up to
+        rounding: Chan et al.'s update); partial summaries reduced on workers meet here, in order."""
+        self.n += other.n
+        for c, k in other.counts.items():
+            self.counts[c] = self.counts.get(c, 0) + k
+        self.successes += other.successes
+        for key, k in other.extra_counts.items():
+            self.extra_counts[key] = self.extra_counts.get(key, 0) + k
+        self.crossing.merge(other.crossing)
+        self.final.merge(other.final)
+        self.t_end.merge(other.t_end)
+        have = sum(len(p) for p in self.plot_points)
+        for pts, calls in zip(other.plot_points, other.plot_calls, strict=True):
+            if have >= self.plot_cap:
+                break
+            self.plot_points.append(pts[: self.plot_cap - have])
+            self.plot_calls.append(calls[: self.plot_cap - have])
+            have += len(self.plot_points[-1])
+        return self
+
     def as_dict(self) -> dict:
         from ..baseball.ensemble_rule import UmpireRule
 

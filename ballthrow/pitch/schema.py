@@ -319,6 +319,14 @@ def _unit(f: dataclasses.Field, section: dict[str, Any]) -> str:
     return f.metadata["unit"]
 
 
+def unit_of(f: dataclasses.Field, section: Any = None) -> str:
+    """The SI unit of a quantity field of a section (a section dataclass or its raw dictionary,
+    for units that depend on other keys of it, ``unit_by``; None: the field's default unit)."""
+    if section is not None and not isinstance(section, dict):
+        section = {k: getattr(section, k) for k, _ in f.metadata.get("unit_by", ())}
+    return _unit(f, section or {})
+
+
 def _parse_field(f: dataclasses.Field, value: Any, key: str, section: dict[str, Any] | None = None) -> Any:
     meta = f.metadata
     kind = meta["kind"]
