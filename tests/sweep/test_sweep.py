@@ -3,6 +3,7 @@ module; the same bytes on any executor and worker count; streaming, checkpoint a
 
 import csv
 import math
+import os
 
 import numpy as np
 import pytest
@@ -151,8 +152,13 @@ def test_same_seed_same_bytes_on_1_and_2_processes_and_an_embedded_dask_cluster(
     files["one", "csv"] = run(tmp_path, "one.csv", base, axes, 800, workers=1, **kw)[0]
     files["one", "parquet"] = run(tmp_path, "one.parquet", base, axes, 800, workers=1, **kw)[0]
     files["two", "csv"] = run(tmp_path, "two.csv", base, axes, 800, workers=2, **kw)[0]
+    environ = dict(os.environ)
     with open_executor("dask", workers=2) as ex:  # what --executor dask starts: LocalCluster on 127.0.0.1
         assert "embedded Dask cluster (2 worker threads)" in ex.description
+        # the nanny's malloc trim threshold (8% more CPU: docs/sweep.md) is not in the workers,
+        # and the environment the nannies write into this process is put back
+        assert ex.executor.submit(os.getenv, "MALLOC_TRIM_THRESHOLD_").result() is None  # read in the worker
+        assert dict(os.environ) == environ
         for fmt in ("csv", "parquet"):
             files["dask", fmt] = run(tmp_path, f"dask.{fmt}", base, axes, 800, executor=ex.executor, **kw)[0]
     assert files["one", "csv"].read_bytes() == files["two", "csv"].read_bytes() == files["dask", "csv"].read_bytes()
