@@ -113,11 +113,14 @@ def _heat(ax, ya: Axis, xa: Axis, z: np.ndarray, h: HeatMap, title: str, fig) ->
     mesh = ax.pcolormesh(xe, ye, np.ma.masked_invalid(z), cmap=h.cmap, vmin=lo, vmax=hi, shading="flat")
     fig.colorbar(mesh, ax=ax, label=title)
     if len(x) <= ANNOTATE and len(y) <= ANNOTATE:
+        counts = finite.size and np.all(finite == np.round(finite))  # counts read as counts: 599, not 599.0
+        spread = float(np.ptp(finite)) if finite.size else 0.0  # enough digits to tell the cells apart
+        digits = 1 if spread <= 0 else int(np.clip(np.ceil(-np.log10(spread)) + 1, 1, 3))
         for i, yy in enumerate(y):
             for j, xx in enumerate(x):
                 if np.isfinite(z[i, j]):
                     dark = (z[i, j] - lo) / ((hi - lo) or 1.0)
-                    ax.text(xx, yy, f"{z[i, j]:.2f}" if h.limits else f"{z[i, j]:.1f}", ha="center", va="center",
+                    ax.text(xx, yy, f"{z[i, j]:.2f}" if h.limits else f"{z[i, j]:.0f}" if counts else f"{z[i, j]:.{digits}f}", ha="center", va="center",
                             fontsize=7, color="white" if dark < 0.25 or dark > 0.75 else "black")  # fmt: skip
     elif h.limits is not None and finite.size and lo < 0.5 < hi:
         ax.contour(x, y, z, levels=[0.5], colors="k", linewidths=1.2)
