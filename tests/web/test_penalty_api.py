@@ -24,7 +24,7 @@ def db(tmp_path_factory):
 
 @pytest.fixture(scope="module")
 def client(db):
-    app = create_app(db=db, physics=PhysicsPool(executor=ThreadPoolExecutor(2), warm=False))
+    app = create_app(db=db, physics=PhysicsPool(executor=ThreadPoolExecutor(2), warm=False), rate_limit=0)  # the limiter: test_web_guard
     with TestClient(app) as c:
         yield c
 

@@ -1,25 +1,15 @@
 """The shoot-out's page in a real browser: Debian's Chromium driven by Playwright (headless,
 SwiftShader's WebGL2; no browser is ever downloaded). The page loads with no console error, its
 3D canvas is not blank, and a whole shoot-out is played with the keyboard alone, the score,
-tally and kick list on the page matching what the server returned. The server and browser
-fixtures are the pitcher page's (tests/web/test_web_browser.py)."""
+tally and kick list on the page matching what the server returned. The fixtures are
+tests/web/chromium.py's."""
 
-import base64
-import io
-
-import numpy as np
 import pytest
-from test_web_browser import browser, open_page, pytestmark, server  # noqa: F401 - fixtures, the skip rule
+from chromium import browser, canvas_pixels, pytestmark, server  # noqa: F401 - fixtures, the skip rule
+from test_web_browser import open_page
 
 
-def canvas_pixels(page) -> np.ndarray:
-    from PIL import Image
-
-    url = page.evaluate("document.getElementById('canvas').toDataURL('image/png')")  # the canvas alone
-    return np.asarray(Image.open(io.BytesIO(base64.b64decode(url.split(",", 1)[1]))).convert("RGB")).astype(int)
-
-
-def test_page_loads_clean_and_draws_the_penalty_box(server, browser):  # noqa: F811
+def test_page_loads_clean_and_draws_the_penalty_box(server, browser):
     page, problems = open_page(browser, server + "/penalty?quality=low")
     page.wait_for_timeout(1500)
     shot = canvas_pixels(page)
@@ -38,7 +28,7 @@ def test_page_loads_clean_and_draws_the_penalty_box(server, browser):  # noqa: F
     pitcher.close()
 
 
-def test_a_full_shootout_with_the_keyboard_alone(server, browser):  # noqa: F811
+def test_a_full_shootout_with_the_keyboard_alone(server, browser):
     page, problems = open_page(browser, server + "/penalty?quality=low&tempo=20")
     page.keyboard.type("Keys")
     page.keyboard.press("Enter")

@@ -3,78 +3,22 @@ WebGL2; no browser is ever downloaded). The page loads with no console error, it
 is not blank, and a whole round is played with the keyboard alone, the board, score and
 statistics on the page matching what the server returned."""
 
-import base64
-import io
-import shutil
-import socket
-import threading
-import time
-from pathlib import Path
-
 import numpy as np
 import pytest
+from chromium import browser, canvas_pixels, pytestmark, server  # noqa: F401 - fixtures, the skip rule
+from chromium import open_page as open_any
 
-CHROMIUM = next((p for p in ("/usr/bin/chromium", shutil.which("chromium") or "") if p and Path(p).exists()), None)
-playwright = pytest.importorskip("playwright.sync_api", reason="Playwright is not installed (pip install -e '.[test]')")
-pytestmark = pytest.mark.skipif(
-    CHROMIUM is None, reason="no Chromium here (apt-get install -y chromium; .ci/run installs it in CI)"
-)
-ARGS = ["--no-sandbox", "--use-angle=swiftshader", "--enable-unsafe-swiftshader"]
 SIZE = {"width": 800, "height": 560}
 
 
-def free_port() -> int:
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return s.getsockname()[1]
-
-
-@pytest.fixture(scope="module")
-def server(tmp_path_factory):
-    import uvicorn
-
-    from ballthrow.web.app import create_app
-
-    port = free_port()
-    app = create_app(db=tmp_path_factory.mktemp("db") / "scores.sqlite3", workers=2)
-    srv = uvicorn.Server(uvicorn.Config(app, host="127.0.0.1", port=port, log_level="warning"))
-    thread = threading.Thread(target=srv.run, daemon=True)
-    thread.start()
-    deadline = time.time() + 120
-    while not srv.started:
-        assert time.time() < deadline and thread.is_alive(), "the server did not start"
-        time.sleep(0.1)
-    yield f"http://127.0.0.1:{port}"
-    srv.should_exit = True
-    thread.join(30)
-
-
-@pytest.fixture(scope="module")
-def browser():
-    with playwright.sync_playwright() as p:
-        b = p.chromium.launch(executable_path=CHROMIUM, headless=True, args=ARGS)
-        yield b
-        b.close()
-
-
 def open_page(browser, url):
-    page = browser.new_context(viewport=SIZE, bypass_csp=True).new_page()
-    problems = []
-    page.on("console", lambda m: problems.append(f"console.{m.type}: {m.text}") if m.type == "error" else None)
-    page.on("pageerror", lambda e: problems.append(f"page error: {e}"))
-    page.on("requestfailed", lambda r: problems.append(f"request failed: {r.url}"))
-    page.goto(url)
-    page.wait_for_function("window.ballthrow && window.ballthrow.ready", timeout=120_000)
-    return page, problems
+    return open_any(browser, url, SIZE)
 
 
 def test_page_loads_clean_and_draws_the_ballpark(server, browser):
     page, problems = open_page(browser, server + "/?quality=low")
     page.wait_for_timeout(1500)
-    from PIL import Image
-
-    url = page.evaluate("document.getElementById('canvas').toDataURL('image/png')")  # the canvas alone
-    shot = np.asarray(Image.open(io.BytesIO(base64.b64decode(url.split(",", 1)[1]))).convert("RGB")).astype(int)
+    shot = canvas_pixels(page)
     assert shot.std() > 25  # not blank
     # sky above, grass below: the scene is drawn, not just cleared
     top, bottom = shot[: shot.shape[0] // 8].mean(axis=(0, 1)), shot[-shot.shape[0] // 3 :].mean(axis=(0, 1))

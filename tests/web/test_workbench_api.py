@@ -64,7 +64,7 @@ integrator = "RK4"
 @pytest.fixture(scope="module")
 def client(tmp_path_factory):
     app = create_app(db=tmp_path_factory.mktemp("db") / "s.sqlite3",
-                     physics=PhysicsPool(executor=ThreadPoolExecutor(2), warm=False))  # fmt: skip
+                     physics=PhysicsPool(executor=ThreadPoolExecutor(2), warm=False), rate_limit=0)  # fmt: skip - the limiter: test_web_guard
     with TestClient(app) as c:
         yield c
 

@@ -4,73 +4,23 @@ line's CSV), hover shows them, re-runs overlay and Clear removes them, a bad val
 with the command line's message and changes nothing, the downloads round-trip through
 `ballthrow simulate`, a link reproduces the run, the fan repeats with its seed."""
 
-import base64
-import io
 import json
-import shutil
-import socket
-import threading
-import time
 import xml.etree.ElementTree as ET
-from pathlib import Path
 
 import numpy as np
 import pytest
+from chromium import browser, canvas_pixels, pytestmark, server  # noqa: F401 - fixtures, the skip rule
+from chromium import open_page as open_any
 
 from ballthrow.cli import main
 from ballthrow.web.workbench.links import link
 
-CHROMIUM = next((p for p in ("/usr/bin/chromium", shutil.which("chromium") or "") if p and Path(p).exists()), None)
-playwright = pytest.importorskip("playwright.sync_api", reason="Playwright is not installed (pip install -e '.[test]')")
-pytestmark = pytest.mark.skipif(
-    CHROMIUM is None, reason="no Chromium here (apt-get install -y chromium; .ci/run installs it in CI)"
-)
-ARGS = ["--no-sandbox", "--use-angle=swiftshader", "--enable-unsafe-swiftshader"]
 SIZE = {"width": 1400, "height": 950}
 
 
-def free_port() -> int:
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return s.getsockname()[1]
-
-
-@pytest.fixture(scope="module")
-def server(tmp_path_factory):
-    import uvicorn
-
-    from ballthrow.web.app import create_app
-
-    port = free_port()
-    app = create_app(db=tmp_path_factory.mktemp("db") / "scores.sqlite3", workers=2)
-    srv = uvicorn.Server(uvicorn.Config(app, host="127.0.0.1", port=port, log_level="warning"))
-    thread = threading.Thread(target=srv.run, daemon=True)
-    thread.start()
-    deadline = time.time() + 120
-    while not srv.started:
-        assert time.time() < deadline and thread.is_alive(), "the server did not start"
-        time.sleep(0.1)
-    yield f"http://127.0.0.1:{port}"
-    srv.should_exit = True
-    thread.join(30)
-
-
-@pytest.fixture(scope="module")
-def browser():
-    with playwright.sync_playwright() as p:
-        b = p.chromium.launch(executable_path=CHROMIUM, headless=True, args=ARGS)
-        yield b
-        b.close()
-
-
 def open_page(browser, url):
-    page = browser.new_context(viewport=SIZE, bypass_csp=True, accept_downloads=True).new_page()
-    problems = []
-    page.on("console", lambda m: problems.append(f"console.{m.type}: {m.text}") if m.type == "error" else None)
-    page.on("pageerror", lambda e: problems.append(f"page error: {e}"))
-    page.goto(url + ("&" if "?" in url else "?") + "quality=low")
-    page.wait_for_function("window.workbench && window.workbench.ready", timeout=120_000)
-    return page, problems
+    url += ("&" if "?" in url else "?") + "quality=low"
+    return open_any(browser, url, SIZE, ready="window.workbench && window.workbench.ready", accept_downloads=True)
 
 
 def runs(page) -> int:
@@ -161,8 +111,6 @@ def test_opens_on_the_papers_first_run_and_draws_its_numbers(server, browser, ca
         value = float(text.split(f"{comp} = ")[1].split()[0])
         assert value == pytest.approx(want[comp][k], rel=1e-5, abs=1e-9)
     # the animation draws the ball's scene (not a blank canvas) and the scrubber moves the ball
-    from PIL import Image
-
     if page.evaluate("window.workbench.view.playing"):
         page.locator("#play").click()
     page.locator("#scrub").fill("500")
@@ -170,8 +118,7 @@ def test_opens_on_the_papers_first_run_and_draws_its_numbers(server, browser, ca
     assert t == pytest.approx(want["t"][-1] / 2, rel=0.01)
     def canvas():
         page.wait_for_timeout(300)
-        url = page.evaluate("document.getElementById('view3d').toDataURL('image/png')")
-        return np.asarray(Image.open(io.BytesIO(base64.b64decode(url.split(",", 1)[1]))).convert("RGB")).astype(int)
+        return canvas_pixels(page, "view3d")
 
     def trail_pixels(shot):  # the trail is drawn amber (#ffb020)
         r, g, b = shot[..., 0], shot[..., 1], shot[..., 2]

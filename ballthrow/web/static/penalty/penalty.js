@@ -4,6 +4,7 @@
 // the server returned, on one clock, in real time. It never rules a kick: the outcome, tally and
 // score shown are the server's (window.ballthrow.responses keeps them, for tests and benchmarks).
 import { THREE, buildModel, addSky, addLights, applyCamera, animator } from "/static/common/field3d.js";
+import { $, request, errorBanner, gameRenderer, fillWindow, fillScores, linkPages, difficultyChoices } from "/static/common/page.js";
 import * as sound from "/static/penalty/sound.js";
 
 const params = new URLSearchParams(location.search);
@@ -11,7 +12,6 @@ const TEMPO = Math.max(0.25, Math.min(20, Number(params.get("tempo")) || 1)); //
 const LOW = params.get("quality") === "low"; // no shadows or antialiasing (software GL)
 const WAIT = 0.45; // s between the whistle and the run-up
 const LINGER = 1.4; // s the end of a kick stays on screen
-const $ = (id) => document.getElementById(id);
 
 const state = {
   config: null, shootout: null, busy: false, finished: false, camera: "shootout",
@@ -20,26 +20,10 @@ const state = {
 };
 const api = window.ballthrow = { state, responses: [], errors: [], frames: [], flights: [], ready: false };
 
-async function request(method, url, body) {
-  const res = await fetch(url, { method, headers: body ? { "Content-Type": "application/json" } : {}, body: body ? JSON.stringify(body) : undefined });
-  const data = await res.json();
-  if (!res.ok) { const err = new Error(data.error || res.statusText); err.status = res.status; throw err; }
-  return data;
-}
-
-function showError(msg) {
-  const el = $("error"); el.textContent = msg; el.classList.remove("hidden");
-  api.errors.push(msg);
-  setTimeout(() => el.classList.add("hidden"), 6000);
-}
+const showError = errorBanner(api, 6000);
 
 // ---------------------------------------------------------------- 3D
-const renderer = new THREE.WebGLRenderer({ canvas: $("canvas"), antialias: !LOW, preserveDrawingBuffer: true });
-renderer.setPixelRatio(LOW ? 1 : Math.min(window.devicePixelRatio, 2));
-renderer.shadowMap.enabled = !LOW;
-renderer.shadowMap.type = THREE.PCFShadowMap;
-renderer.toneMapping = THREE.ACESFilmicToneMapping;
-renderer.toneMappingExposure = 1.05;
+const renderer = gameRenderer($("canvas"), LOW);
 const scene = new THREE.Scene();
 const camera = new THREE.PerspectiveCamera(30, 1, 0.1, 4000);
 camera.up.set(0, 0, 1);
@@ -48,13 +32,7 @@ const keeper = {}; // body name -> its group
 const mouth = {}; // panel name -> mesh (the goal judge's inert panels: lit up where a goal went in)
 const spot = new THREE.Vector3();
 
-function resize() {
-  const w = window.innerWidth, h = window.innerHeight;
-  renderer.setSize(w, h, false);
-  camera.aspect = w / h;
-  camera.updateProjectionMatrix();
-}
-window.addEventListener("resize", resize);
+const resize = fillWindow(renderer, camera);
 
 const _q0 = new THREE.Quaternion(), _q1 = new THREE.Quaternion();
 function setPose(group, a, i, s) { // a: flat [x y z qw qx qy qz] per sample; between samples i and i+1
@@ -385,27 +363,9 @@ function clampAim() {
 
 // ---------------------------------------------------------------- screens
 async function loadScores(table, highlight) {
-  const rows = await request("GET", "/api/penalties/scores");
-  const body = $(table).querySelector("tbody");
-  body.innerHTML = "";
-  if (!rows.length) body.innerHTML = '<tr><td colspan="6">No shoot-outs yet: be the first.</td></tr>';
-  for (const r of rows) {
-    const tr = document.createElement("tr");
-    if (r.id === highlight) tr.className = "me";
-    const cells = [r.rank, r.name, `${r.goals}/${r.kicks}`, r.points, r.tally.map((o) => (o === "goal" ? "●" : "○")).join(""), r.difficulty];
-    cells.forEach((v, i) => { const td = document.createElement("td"); td.textContent = v; if (i === 4) td.className = "tally"; tr.appendChild(td); });
-    body.appendChild(tr);
-  }
-}
-
-async function loadPages() {
-  const pages = await request("GET", "/api/pages");
-  const nav = $("pages");
-  nav.innerHTML = "";
-  for (const p of pages) {
-    if (p.path === location.pathname) continue;
-    const a = document.createElement("a"); a.href = p.path; a.textContent = `${p.title} →`; nav.appendChild(a);
-  }
+  fillScores(table, await request("GET", "/api/penalties/scores"), highlight, "No shoot-outs yet: be the first.",
+    (r) => [r.rank, r.name, `${r.goals}/${r.kicks}`, r.points, r.tally.map((o) => (o === "goal" ? "●" : "○")).join(""), r.difficulty],
+    (i) => (i === 4 ? "tally" : ""));
 }
 
 async function startShootout(ev) {
@@ -483,13 +443,7 @@ async function main() {
   }
   setControl("speed", cfg.defaults.speed_kmh); setControl("topspin", cfg.defaults.topspin_rps); setControl("sidespin", cfg.defaults.sidespin_rps);
   state.aim = { x: cfg.defaults.aim_x_m, z: cfg.defaults.aim_z_m };
-  const fs = $("difficulty");
-  for (const [name, d] of Object.entries(cfg.difficulties)) {
-    const l = document.createElement("label");
-    l.innerHTML = `<input type="radio" name="difficulty" value="${name}" ${name === "normal" ? "checked" : ""} hidden><b>${name}</b>`;
-    l.append(d.description);
-    fs.appendChild(l);
-  }
+  difficultyChoices(cfg.difficulties);
   $("rules").textContent = cfg.rules;
   $("name").value = localStorage.getItem("ballthrow.name") || "";
   await loadScene();
@@ -511,7 +465,7 @@ async function main() {
   $("again").addEventListener("click", () => { $("end").classList.add("hidden"); startShootout(); });
   document.addEventListener("keydown", onKey);
   $("kick").disabled = true;
-  await Promise.all([loadScores("scores"), loadPages()]);
+  await Promise.all([loadScores("scores"), linkPages()]);
   requestAnimationFrame(frame);
   api.ready = true;
   $("name").focus();

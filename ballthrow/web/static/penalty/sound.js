@@ -1,39 +1,6 @@
-// The shoot-out's sounds, made with the Web Audio API (no recorded media): the referee's
-// whistle, the boot on the ball, the woodwork's clang, the net, the keeper's gloves, the crowd.
-// Muting is the games' shared switch (/static/common/sound.js keeps it).
-import { isMuted, setMuted } from "/static/common/sound.js";
-
-let ctx = null;
-
-function audio() {
-  if (isMuted()) return null;
-  if (!ctx) {
-    const AC = window.AudioContext || window.webkitAudioContext;
-    if (!AC) return null;
-    ctx = new AC();
-  }
-  if (ctx.state === "suspended") ctx.resume();
-  return ctx;
-}
-
-function noise(a, seconds) {
-  const buf = a.createBuffer(1, Math.ceil(a.sampleRate * seconds), a.sampleRate);
-  const d = buf.getChannelData(0);
-  for (let i = 0; i < d.length; i++) d[i] = Math.random() * 2 - 1;
-  const src = a.createBufferSource();
-  src.buffer = buf;
-  return src;
-}
-
-function env(a, node, t0, peak, attack, decay) {
-  const g = a.createGain();
-  g.gain.setValueAtTime(0.0001, t0);
-  g.gain.exponentialRampToValueAtTime(peak, t0 + attack);
-  g.gain.exponentialRampToValueAtTime(0.0001, t0 + attack + decay);
-  node.connect(g);
-  g.connect(a.destination);
-  return g;
-}
+// The shoot-out's sounds: the referee's whistle, the boot on the ball, the woodwork's clang, the
+// net, the keeper's gloves, the crowd. Built on /static/common/audio.js (muting is shared).
+import { audio, noise, envelope as env, isMuted, setMuted } from "/static/common/audio.js";
 
 function filtered(a, seconds, type, freq, q) {
   const n = noise(a, seconds), f = a.createBiquadFilter();
@@ -43,7 +10,7 @@ function filtered(a, seconds, type, freq, q) {
 }
 
 export { isMuted };
-export function mute(m) { setMuted(m); if (m && ctx) ctx.suspend(); }
+export function mute(m) { setMuted(m); }
 
 export function whistle() { // a pea whistle: a trill near 3 kHz
   const a = audio(); if (!a) return;

@@ -3,14 +3,14 @@
 // returned, in real time. It never decides a call: the board, score and statistics shown are
 // the server's (window.ballthrow.responses keeps them, for tests and the benchmark).
 import { THREE, buildModel, addSky, addLights, applyCamera, animator } from "/static/common/field3d.js";
-import * as sound from "/static/common/sound.js";
+import { $, request, errorBanner, gameRenderer, fillWindow, fillScores, linkPages, difficultyChoices } from "/static/common/page.js";
+import * as sound from "/static/pitcher/sound.js";
 
 const params = new URLSearchParams(location.search);
 const TEMPO = Math.max(0.25, Math.min(20, Number(params.get("tempo")) || 1)); // >1 plays faster (demos, tests)
 const LOW = params.get("quality") === "low"; // no shadows or antialiasing (software GL)
 const PLATE_FRONT_Y = 17 * 0.0254;
 const IN = 0.0254;
-const $ = (id) => document.getElementById(id);
 
 const state = {
   config: null, game: null, busy: false, finished: false, camera: "broadcast",
@@ -19,26 +19,10 @@ const state = {
 };
 const api = window.ballthrow = { state, responses: [], errors: [], frames: [], flights: [], ready: false };
 
-async function request(method, url, body) {
-  const res = await fetch(url, { method, headers: body ? { "Content-Type": "application/json" } : {}, body: body ? JSON.stringify(body) : undefined });
-  const data = await res.json();
-  if (!res.ok) { const err = new Error(data.error || res.statusText); err.status = res.status; throw err; }
-  return data;
-}
-
-function showError(msg) {
-  const el = $("error"); el.textContent = msg; el.classList.remove("hidden");
-  api.errors.push(msg);
-  setTimeout(() => el.classList.add("hidden"), 5000);
-}
+const showError = errorBanner(api, 5000);
 
 // ---------------------------------------------------------------- 3D
-const renderer = new THREE.WebGLRenderer({ canvas: $("canvas"), antialias: !LOW, preserveDrawingBuffer: true });
-renderer.setPixelRatio(LOW ? 1 : Math.min(window.devicePixelRatio, 2));
-renderer.shadowMap.enabled = !LOW;
-renderer.shadowMap.type = THREE.PCFShadowMap;
-renderer.toneMapping = THREE.ACESFilmicToneMapping;
-renderer.toneMappingExposure = 1.05;
+const renderer = gameRenderer($("canvas"), LOW);
 const scene = new THREE.Scene();
 const camera = new THREE.PerspectiveCamera(30, 1, 0.2, 4000);
 camera.up.set(0, 0, 1);
@@ -46,13 +30,7 @@ let field = null, pitcher = null, anim = null, ball = null, trail = null, aimMar
 const panels = {}; // number -> {mesh, frame, falling}
 let figureOffset = new THREE.Vector3();
 
-function resize() {
-  const w = window.innerWidth, h = window.innerHeight;
-  renderer.setSize(w, h, false);
-  camera.aspect = w / h;
-  camera.updateProjectionMatrix();
-}
-window.addEventListener("resize", resize);
+const resize = fillWindow(renderer, camera);
 
 function numberTexture(n) {
   const c = document.createElement("canvas"); c.width = c.height = 128;
@@ -411,24 +389,8 @@ function applyPreset(name) {
 
 // ---------------------------------------------------------------- screens
 async function loadScores(table, highlight) {
-  const rows = await request("GET", "/api/scores");
-  const body = $(table).querySelector("tbody");
-  body.innerHTML = "";
-  if (!rows.length) body.innerHTML = '<tr><td colspan="5">No rounds yet: be the first.</td></tr>';
-  for (const r of rows) {
-    const tr = document.createElement("tr");
-    if (r.id === highlight) tr.className = "me";
-    for (const v of [r.rank, r.name, r.score, `${r.panels}/9`, r.difficulty]) { const td = document.createElement("td"); td.textContent = v; tr.appendChild(td); }
-    body.appendChild(tr);
-  }
-}
-
-async function loadPages() { // the server's other pages (GET /api/pages), linked from the start screen
-  const nav = $("pages");
-  for (const p of await request("GET", "/api/pages")) {
-    if (p.path === location.pathname) continue;
-    const a = document.createElement("a"); a.href = p.path; a.textContent = `${p.title} →`; nav.appendChild(a);
-  }
+  fillScores(table, await request("GET", "/api/scores"), highlight, "No rounds yet: be the first.",
+    (r) => [r.rank, r.name, r.score, `${r.panels}/9`, r.difficulty]);
 }
 
 async function startGame(ev) {
@@ -495,13 +457,7 @@ async function main() {
   const sel = $("preset");
   for (const name of Object.keys(cfg.presets)) { const o = document.createElement("option"); o.value = name; o.textContent = name; sel.appendChild(o); }
   sel.value = cfg.default_preset;
-  const fs = $("difficulty");
-  for (const [name, d] of Object.entries(cfg.difficulties)) {
-    const l = document.createElement("label");
-    l.innerHTML = `<input type="radio" name="difficulty" value="${name}" ${name === "normal" ? "checked" : ""} hidden><b>${name}</b>`;
-    l.append(d.description);
-    fs.appendChild(l);
-  }
+  difficultyChoices(cfg.difficulties);
   $("rules").textContent = cfg.rules;
   $("name").value = localStorage.getItem("ballthrow.name") || "";
   buildBoard();
@@ -538,7 +494,7 @@ async function main() {
   $("again").addEventListener("click", () => { $("end").classList.add("hidden"); startGame(); });
   document.addEventListener("keydown", onKey);
   $("throw").disabled = true;
-  await Promise.all([loadScores("scores"), loadPages()]);
+  await Promise.all([loadScores("scores"), linkPages()]);
   requestAnimationFrame(frame);
   api.ready = true;
   $("name").focus();

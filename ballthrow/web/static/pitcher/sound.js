@@ -1,40 +1,8 @@
-// Short sound effects made with the Web Audio API (no recorded media): the mitt's pop, the
-// umpire's call (a sawtooth voice through two formant filters), a bounce, a panel falling.
-let ctx = null;
-let muted = localStorage.getItem("ballthrow.muted") === "1";
+// The pitcher game's sound effects: the mitt's pop, the umpire's call (a sawtooth voice through
+// two formant filters), a bounce, a panel falling. Built on /static/common/audio.js.
+import { audio, noise, envelope, isMuted, setMuted } from "/static/common/audio.js";
 
-function audio() {
-  if (muted) return null;
-  if (!ctx) {
-    const AC = window.AudioContext || window.webkitAudioContext;
-    if (!AC) return null;
-    ctx = new AC();
-  }
-  if (ctx.state === "suspended") ctx.resume();
-  return ctx;
-}
-
-function noise(a, seconds) {
-  const buf = a.createBuffer(1, Math.ceil(a.sampleRate * seconds), a.sampleRate);
-  const d = buf.getChannelData(0);
-  for (let i = 0; i < d.length; i++) d[i] = Math.random() * 2 - 1;
-  const src = a.createBufferSource();
-  src.buffer = buf;
-  return src;
-}
-
-function envelope(a, node, t0, peak, attack, decay) {
-  const g = a.createGain();
-  g.gain.setValueAtTime(0.0001, t0);
-  g.gain.exponentialRampToValueAtTime(peak, t0 + attack);
-  g.gain.exponentialRampToValueAtTime(0.0001, t0 + attack + decay);
-  node.connect(g);
-  g.connect(a.destination);
-  return g;
-}
-
-export function isMuted() { return muted; }
-export function setMuted(m) { muted = m; localStorage.setItem("ballthrow.muted", m ? "1" : "0"); if (m && ctx) ctx.suspend(); }
+export { isMuted, setMuted };
 
 export function pop() { // leather on leather: a bright noise crack over a low thump
   const a = audio(); if (!a) return;

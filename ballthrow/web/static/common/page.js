@@ -1,0 +1,79 @@
+// What every game page does the same way: JSON requests that throw the server's error, an error
+// banner (kept in window.ballthrow.errors for the tests), the WebGL renderer and its resizing,
+// the high-score table, the links to the server's other pages, the difficulty choices.
+import { THREE } from "/static/common/field3d.js";
+
+export const $ = (id) => document.getElementById(id);
+
+export async function request(method, url, body) {
+  const res = await fetch(url, { method, headers: body ? { "Content-Type": "application/json" } : {}, body: body ? JSON.stringify(body) : undefined });
+  const data = await res.json();
+  if (!res.ok) { const err = new Error(data.error || res.statusText); err.status = res.status; throw err; }
+  return data;
+}
+
+export function errorBanner(api, ms) { // -> showError(msg): the #error banner for ms milliseconds
+  return (msg) => {
+    const el = $("error"); el.textContent = msg; el.classList.remove("hidden");
+    api.errors.push(msg);
+    setTimeout(() => el.classList.add("hidden"), ms);
+  };
+}
+
+export function gameRenderer(canvas, low) { // shadows and antialiasing unless low (software GL)
+  const renderer = new THREE.WebGLRenderer({ canvas, antialias: !low, preserveDrawingBuffer: true });
+  renderer.setPixelRatio(low ? 1 : Math.min(window.devicePixelRatio, 2));
+  renderer.shadowMap.enabled = !low;
+  renderer.shadowMap.type = THREE.PCFShadowMap;
+  renderer.toneMapping = THREE.ACESFilmicToneMapping;
+  renderer.toneMappingExposure = 1.05;
+  return renderer;
+}
+
+export function fillWindow(renderer, camera) { // -> resize(): keep the canvas the window's size
+  const resize = () => {
+    const w = window.innerWidth, h = window.innerHeight;
+    renderer.setSize(w, h, false);
+    camera.aspect = w / h;
+    camera.updateProjectionMatrix();
+  };
+  window.addEventListener("resize", resize);
+  return resize;
+}
+
+// the top ten into the table #table: cells(row) gives a row's cells, the row whose id is
+// highlight is marked, and a lone row says `empty` when there are none
+export function fillScores(table, rows, highlight, empty, cells, cellClass = () => "") {
+  const body = $(table).querySelector("tbody");
+  body.innerHTML = "";
+  if (!rows.length) {
+    const tr = document.createElement("tr"), td = document.createElement("td");
+    td.colSpan = body.closest("table").querySelectorAll("th").length || 1; td.textContent = empty;
+    tr.appendChild(td); body.appendChild(tr);
+  }
+  for (const r of rows) {
+    const tr = document.createElement("tr");
+    if (r.id === highlight) tr.className = "me";
+    cells(r).forEach((v, i) => { const td = document.createElement("td"); td.textContent = v; td.className = cellClass(i); tr.appendChild(td); });
+    body.appendChild(tr);
+  }
+}
+
+export async function linkPages() { // the server's other pages (GET /api/pages) into #pages
+  const nav = $("pages");
+  nav.innerHTML = "";
+  for (const p of await request("GET", "/api/pages")) {
+    if (p.path === location.pathname) continue;
+    const a = document.createElement("a"); a.href = p.path; a.textContent = `${p.title} →`; nav.appendChild(a);
+  }
+}
+
+export function difficultyChoices(difficulties) { // radio labels into #difficulty, "normal" checked
+  const fs = $("difficulty");
+  for (const [name, d] of Object.entries(difficulties)) {
+    const l = document.createElement("label");
+    l.innerHTML = `<input type="radio" name="difficulty" value="${name}" ${name === "normal" ? "checked" : ""} hidden><b>${name}</b>`;
+    l.append(d.description);
+    fs.appendChild(l);
+  }
+}
