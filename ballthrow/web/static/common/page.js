@@ -2,6 +2,7 @@
 // banner (kept in window.ballthrow.errors for the tests), the WebGL renderer and its resizing,
 // the high-score table, the links to the server's other pages, the difficulty choices.
 import { THREE } from "/static/common/field3d.js";
+import { isMuted, setMuted } from "/static/common/audio.js";
 
 export const $ = (id) => document.getElementById(id);
 
@@ -77,3 +78,29 @@ export function difficultyChoices(difficulties) { // radio labels into #difficul
     fs.appendChild(l);
   }
 }
+
+// The toolbar (cameras, trail, sound) and the start and end screens, wired alike in every game:
+// game.start() begins a new one, game.go() plays the next throw or kick (its button: game.goButton,
+// disabled until a game starts), game.trail() draws or hides a flight's trail.
+export function wireGame(game) {
+  const toggleTrail = () => {
+    game.state.trail = !game.state.trail;
+    localStorage.setItem("ballthrow.trail", game.state.trail ? "1" : "0");
+    $("trail").classList.toggle("on", game.state.trail);
+    game.trail(game.state.trail);
+  };
+  const toggleMute = () => { setMuted(!isMuted()); showMuted(); };
+  $(game.goButton).addEventListener("click", () => game.go());
+  $("trail").addEventListener("click", toggleTrail);
+  $("mute").addEventListener("click", toggleMute);
+  document.querySelectorAll("[data-cam]").forEach((b) => b.addEventListener("click", () => game.setCamera(b.dataset.cam)));
+  $("trail").classList.toggle("on", game.state.trail);
+  showMuted();
+  $("start-form").addEventListener("submit", game.start);
+  $("again").addEventListener("click", () => { $("end").classList.add("hidden"); game.start(); });
+  document.addEventListener("keydown", game.onKey);
+  $(game.goButton).disabled = true;
+  return { toggleTrail, toggleMute };
+}
+
+function showMuted() { $("mute").classList.toggle("on", !isMuted()); $("mute").textContent = isMuted() ? "M Muted" : "M Sound"; }

@@ -4,7 +4,7 @@
 // the server returned, on one clock, in real time. It never rules a kick: the outcome, tally and
 // score shown are the server's (window.ballthrow.responses keeps them, for tests and benchmarks).
 import { THREE, buildModel, addSky, addLights, applyCamera, animator } from "/static/common/field3d.js";
-import { $, request, errorBanner, gameRenderer, fillWindow, fillScores, linkPages, difficultyChoices } from "/static/common/page.js";
+import { $, request, errorBanner, gameRenderer, fillWindow, fillScores, linkPages, difficultyChoices, wireGame } from "/static/common/page.js";
 import * as sound from "/static/penalty/sound.js";
 
 const params = new URLSearchParams(location.search);
@@ -20,6 +20,7 @@ const state = {
 };
 const api = window.ballthrow = { state, responses: [], errors: [], frames: [], flights: [], ready: false };
 
+let toggleTrail = () => {}, toggleMute = () => {}; // the toolbar's, once wireGame has run
 const showError = errorBanner(api, 6000);
 
 // ---------------------------------------------------------------- 3D
@@ -430,8 +431,6 @@ function onKey(e) {
   e.preventDefault();
 }
 
-function toggleTrail() { state.trail = !state.trail; localStorage.setItem("ballthrow.trail", state.trail ? "1" : "0"); $("trail").classList.toggle("on", state.trail); if (!state.trail) trail.geometry.setDrawRange(0, 0); }
-function toggleMute() { sound.mute(!sound.isMuted()); $("mute").classList.toggle("on", !sound.isMuted()); $("mute").textContent = sound.isMuted() ? "M Muted" : "M Sound"; }
 
 async function main() {
   const cfg = state.config = await request("GET", "/api/penalties/config");
@@ -454,17 +453,10 @@ async function main() {
     const [x, z] = P.fromPx((e.clientX - r.left) * c.width / r.width, (e.clientY - r.top) * c.height / r.height);
     state.aim = { x: round(x, 1), z: round(z, 1) }; clampAim();
   });
-  $("kick").addEventListener("click", () => takeKick());
-  $("trail").addEventListener("click", toggleTrail);
-  $("mute").addEventListener("click", toggleMute);
-  document.querySelectorAll("[data-cam]").forEach((b) => b.addEventListener("click", () => setCamera(b.dataset.cam)));
-  $("trail").classList.toggle("on", state.trail);
-  $("mute").classList.toggle("on", !sound.isMuted());
-  $("mute").textContent = sound.isMuted() ? "M Muted" : "M Sound";
-  $("start-form").addEventListener("submit", startShootout);
-  $("again").addEventListener("click", () => { $("end").classList.add("hidden"); startShootout(); });
-  document.addEventListener("keydown", onKey);
-  $("kick").disabled = true;
+  ({ toggleTrail, toggleMute } = wireGame({
+    state, start: startShootout, go: takeKick, goButton: "kick", setCamera, onKey,
+    trail: (on) => { if (!on) trail.geometry.setDrawRange(0, 0); },
+  }));
   await Promise.all([loadScores("scores"), linkPages()]);
   requestAnimationFrame(frame);
   api.ready = true;

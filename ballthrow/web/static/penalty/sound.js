@@ -1,6 +1,6 @@
 // The shoot-out's sounds: the referee's whistle, the boot on the ball, the woodwork's clang, the
 // net, the keeper's gloves, the crowd. Built on /static/common/audio.js (muting is shared).
-import { audio, noise, envelope as env, isMuted, setMuted } from "/static/common/audio.js";
+import { audio, noise, envelope as env } from "/static/common/audio.js";
 
 function filtered(a, seconds, type, freq, q) {
   const n = noise(a, seconds), f = a.createBiquadFilter();
@@ -9,8 +9,6 @@ function filtered(a, seconds, type, freq, q) {
   return [n, f];
 }
 
-export { isMuted };
-export function mute(m) { setMuted(m); }
 
 export function whistle() { // a pea whistle: a trill near 3 kHz
   const a = audio(); if (!a) return;

@@ -3,7 +3,7 @@
 // returned, in real time. It never decides a call: the board, score and statistics shown are
 // the server's (window.ballthrow.responses keeps them, for tests and the benchmark).
 import { THREE, buildModel, addSky, addLights, applyCamera, animator } from "/static/common/field3d.js";
-import { $, request, errorBanner, gameRenderer, fillWindow, fillScores, linkPages, difficultyChoices } from "/static/common/page.js";
+import { $, request, errorBanner, gameRenderer, fillWindow, fillScores, linkPages, difficultyChoices, wireGame } from "/static/common/page.js";
 import * as sound from "/static/pitcher/sound.js";
 
 const params = new URLSearchParams(location.search);
@@ -19,6 +19,7 @@ const state = {
 };
 const api = window.ballthrow = { state, responses: [], errors: [], frames: [], flights: [], ready: false };
 
+let toggleTrail = () => {}, toggleMute = () => {}; // the toolbar's, once wireGame has run
 const showError = errorBanner(api, 5000);
 
 // ---------------------------------------------------------------- 3D
@@ -449,8 +450,6 @@ function onKey(e) {
   e.preventDefault();
 }
 
-function toggleTrail() { state.trail = !state.trail; localStorage.setItem("ballthrow.trail", state.trail ? "1" : "0"); $("trail").classList.toggle("on", state.trail); if (!state.trail) trail.geometry.setDrawRange(0, 0); }
-function toggleMute() { sound.setMuted(!sound.isMuted()); $("mute").classList.toggle("on", !sound.isMuted()); $("mute").textContent = sound.isMuted() ? "M Muted" : "M Sound"; }
 
 async function main() {
   const cfg = state.config = await request("GET", "/api/pitcher/config");
@@ -483,17 +482,10 @@ async function main() {
     const [x, z] = P.fromPx((e.clientX - r.left) * c.width / r.width, (e.clientY - r.top) * c.height / r.height);
     state.aim = { x: Math.round(x * 2) / 2, z: Math.round(z * 2) / 2 }; clampAim();
   });
-  $("throw").addEventListener("click", () => throwPitch());
-  $("trail").addEventListener("click", toggleTrail);
-  $("mute").addEventListener("click", toggleMute);
-  document.querySelectorAll("[data-cam]").forEach((b) => b.addEventListener("click", () => setCamera(b.dataset.cam)));
-  $("trail").classList.toggle("on", state.trail);
-  $("mute").classList.toggle("on", !sound.isMuted());
-  $("mute").textContent = sound.isMuted() ? "M Muted" : "M Sound";
-  $("start-form").addEventListener("submit", startGame);
-  $("again").addEventListener("click", () => { $("end").classList.add("hidden"); startGame(); });
-  document.addEventListener("keydown", onKey);
-  $("throw").disabled = true;
+  ({ toggleTrail, toggleMute } = wireGame({
+    state, start: startGame, go: throwPitch, goButton: "throw", setCamera, onKey,
+    trail: (on) => { if (!on) trail.geometry.setDrawRange(0, 0); },
+  }));
   await Promise.all([loadScores("scores"), linkPages()]);
   requestAnimationFrame(frame);
   api.ready = true;

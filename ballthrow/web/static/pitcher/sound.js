@@ -1,8 +1,6 @@
 // The pitcher game's sound effects: the mitt's pop, the umpire's call (a sawtooth voice through
 // two formant filters), a bounce, a panel falling. Built on /static/common/audio.js.
-import { audio, noise, envelope, isMuted, setMuted } from "/static/common/audio.js";
-
-export { isMuted, setMuted };
+import { audio, noise, envelope } from "/static/common/audio.js";
 
 export function pop() { // leather on leather: a bright noise crack over a low thump
   const a = audio(); if (!a) return;
