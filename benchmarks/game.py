@@ -35,7 +35,7 @@ import time
 
 os.environ.setdefault("MUJOCO_GL", "egl")
 
-from common import table  # noqa: E402 - benchmarks/common.py, beside this script
+from common import table, tree_cpu  # noqa: E402 - benchmarks/common.py, beside this script
 
 
 def free_port() -> int:
@@ -64,26 +64,6 @@ def start_server(workers: int | None) -> tuple[subprocess.Popen, str, str]:
             time.sleep(0.3)
     proc.kill()
     raise SystemExit("the server did not answer within 180 s")
-
-
-def cpu_seconds(root: int) -> float:
-    """CPU time (user + system) of a process and all its descendants so far (Linux /proc)."""
-    tick = os.sysconf("SC_CLK_TCK")
-    stats = {}
-    for d in os.listdir("/proc"):
-        if d.isdigit():
-            try:
-                with open(f"/proc/{d}/stat") as f:
-                    fields = f.read().rsplit(")", 1)[1].split()
-            except OSError:
-                continue
-            stats[int(d)] = (int(fields[1]), (int(fields[11]) + int(fields[12])) / tick)  # ppid, utime + stime
-    total, todo = 0.0, [root]
-    while todo:
-        pid = todo.pop()
-        total += stats.get(pid, (0, 0.0))[1]
-        todo.extend(c for c, (ppid, _) in stats.items() if ppid == pid)
-    return total
 
 
 def bare_pitch_ms(n: int) -> float:
@@ -220,12 +200,12 @@ def latency_rows(proc, url: str, loads: list[int], seconds: float, run, bare: fl
     server's database ``db``, each finished round's score is looked up in the high-score table."""
     rows, cpu = [], []
     for n in loads:
-        c0, l0 = (cpu_seconds(proc.pid) if proc else 0.0), os.getloadavg()[0]
+        c0, l0 = (tree_cpu(proc.pid) if proc else 0.0), os.getloadavg()[0]
         finished: dict[str, int] = {}
         lat, rate, errors = asyncio.run(run(url, n, seconds, finished))
         lost = lost_scores(db, finished) if db and finished else "-"
         if proc:
-            cpu.append((n, 1e3 * (cpu_seconds(proc.pid) - c0) / max(len(lat), 1), l0, os.getloadavg()[0]))
+            cpu.append((n, 1e3 * (tree_cpu(proc.pid) - c0) / max(len(lat), 1), l0, os.getloadavg()[0]))
         lat_ms = sorted(1e3 * x for x in lat)
         p50 = statistics.median(lat_ms)
         p99 = lat_ms[min(len(lat_ms) - 1, int(0.99 * len(lat_ms)))]

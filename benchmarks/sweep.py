@@ -42,39 +42,17 @@ import numpy as np
 
 os.environ.setdefault("MUJOCO_GL", "egl")
 
+from common import load, table, tree_cpu  # noqa: E402 - benchmarks/common.py, beside this script
+
 from ballthrow import load_pitch  # noqa: E402
 from ballthrow.sweep import CHUNK, Grid, Sweep, parse_grid, write  # noqa: E402
 from ballthrow.sweep.executors import open_executor  # noqa: E402
 
 PITCH = ("fastball", ["model.noise=0.15 N*s^(1/2)"])
-TICK = os.sysconf("SC_CLK_TCK")
 
 
 def axes(rows: int, cols: int) -> list:
     return [parse_grid(f"model.noise=0.05N*s^(1/2):0.25N*s^(1/2):{rows}"), parse_grid(f"release.position[2]=5ft:6.5ft:{cols}")]
-
-
-def load() -> str:
-    return "/".join(f"{x:.1f}" for x in os.getloadavg())
-
-
-def tree_cpu() -> float:
-    """User + system CPU seconds of this process and all its live descendants (Linux /proc)."""
-    stats = {}
-    for d in os.listdir("/proc"):
-        if d.isdigit():
-            try:
-                text = Path(f"/proc/{d}/stat").read_text()
-            except OSError:
-                continue
-            f = text[text.rindex(")") + 2 :].split()
-            stats[int(d)] = (int(f[1]), int(f[11]) + int(f[12]))
-    tree, grew = {os.getpid()}, True
-    while grew:
-        new = {p for p, (ppid, _) in stats.items() if ppid in tree} - tree
-        tree |= new
-        grew = bool(new)
-    return sum(stats[p][1] for p in tree if p in stats) / TICK
 
 
 def measured(sweep: Sweep, out: Path, ex) -> tuple[float, float, str]:  # noqa: ANN001
@@ -83,15 +61,6 @@ def measured(sweep: Sweep, out: Path, ex) -> tuple[float, float, str]:  # noqa: 
     r = write(sweep, out, ex.executor, progress=sys.stderr.isatty())
     cpu = tree_cpu() - c0
     return r.rate, cpu / r.pitches * 1e6, ex.description
-
-
-def table(title: str, header: tuple[str, ...], rows: list[tuple]) -> None:
-    print(f"\n## {title}\n")
-    print("| " + " | ".join(header) + " |")
-    print("|" + "|".join("---" for _ in header) + "|")
-    for r in rows:
-        print("| " + " | ".join(str(x) for x in r) + " |")
-    sys.stdout.flush()
 
 
 def scan(chunks: list[int], points: int, n: int, workers: int, tmp: Path) -> int:

@@ -38,6 +38,7 @@ from pathlib import Path
 os.environ.setdefault("MUJOCO_GL", "egl")
 
 import numpy as np  # noqa: E402
+from common import descendants, load, processes  # noqa: E402 - benchmarks/common.py, beside this script
 
 from ballthrow import load_pitch  # noqa: E402
 from ballthrow.sweep import Grid, Sweep, parse_grid, write  # noqa: E402
@@ -45,36 +46,14 @@ from ballthrow.sweep import plan as sweep_plan  # noqa: E402
 from ballthrow.sweep.executors import DASK_TIMERS, dask_config, open_executor  # noqa: E402
 
 PITCH = ("fastball", ["model.noise=0.15 N*s^(1/2)"])
-TICK = os.sysconf("SC_CLK_TCK")
 SHIPPED = {"distributed.nanny.pre-spawn-environ.MALLOC_TRIM_THRESHOLD_": 65536}  # Dask's default
-
-
-def load() -> str:
-    return "/".join(f"{x:.1f}" for x in os.getloadavg())
-
-
-def procs() -> dict[int, tuple[int, float, float, int]]:
-    """pid -> (ppid, user s, system s, minor faults) of every process (Linux /proc)."""
-    out = {}
-    for d in os.listdir("/proc"):
-        if d.isdigit():
-            try:
-                text = Path(f"/proc/{d}/stat").read_text()
-            except OSError:
-                continue
-            f = text[text.rindex(")") + 2 :].split()
-            out[int(d)] = (int(f[1]), int(f[11]) / TICK, int(f[12]) / TICK, int(f[7]))
-    return out
 
 
 def tree() -> dict[str, np.ndarray]:
     """(user, system, minor faults) of this process and of its descendants, apart."""
-    st = procs()
-    me, kids, grew = os.getpid(), set(), True
-    while grew:
-        new = {p for p, s in st.items() if (s[0] == me or s[0] in kids)} - kids - {me}
-        kids |= new
-        grew = bool(new)
+    st = processes()
+    me = os.getpid()
+    kids = descendants(me, st)
     row = lambda p: np.array(st[p][1:], float)  # noqa: E731
     return {"driver": row(me), "workers": sum((row(p) for p in kids if p in st), np.zeros(3))}
 
