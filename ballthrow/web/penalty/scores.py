@@ -5,12 +5,9 @@ points, then goals (earlier first on a tie). A connection per call, so any threa
 from __future__ import annotations
 
 import json
-import sqlite3
-import time
-from pathlib import Path
 from typing import Any
 
-from ...errors import InputError
+from ..scores import ScoreTable
 
 SCHEMA = """
 CREATE TABLE IF NOT EXISTS penalty_scores (
@@ -29,35 +26,12 @@ TOP = 10
 KEYS = ("id", "name", "goals", "points", "difficulty", "kicks", "tally", "created")
 
 
-class PenaltyScores:
-    def __init__(self, path: str | Path):
-        self.path = Path(path)
-        try:
-            with self._connect() as db:
-                db.executescript(SCHEMA)
-        except (OSError, sqlite3.Error) as e:
-            raise InputError(f"--db {str(self.path)!r}: cannot open it as a SQLite database ({e})") from None
-
-    def _connect(self) -> sqlite3.Connection:
-        return sqlite3.connect(self.path, timeout=5.0)
+class PenaltyScores(ScoreTable):
+    TABLE, SCHEMA, KEYS, ORDER = "penalty_scores", SCHEMA, KEYS, "points DESC, goals DESC, created ASC"
 
     def add(self, name: str, goals: int, points: int, difficulty: str, tally: list[str]) -> int:
-        with self._connect() as db:
-            cur = db.execute(
-                "INSERT INTO penalty_scores (name, goals, points, difficulty, kicks, tally, created) VALUES (?,?,?,?,?,?,?)",
-                (name, int(goals), int(points), difficulty, len(tally), json.dumps(tally), time.time()),
-            )
-            return int(cur.lastrowid)
+        return self._insert(name=name, goals=int(goals), points=int(points), difficulty=difficulty, kicks=len(tally),
+                            tally=json.dumps(tally))  # fmt: skip
 
     def top(self, n: int = TOP) -> list[dict[str, Any]]:
-        with self._connect() as db:
-            rows = db.execute(
-                f"SELECT {', '.join(KEYS)} FROM penalty_scores ORDER BY points DESC, goals DESC, created ASC, id ASC LIMIT ?",
-                (n,),
-            ).fetchall()
-        out = []
-        for i, r in enumerate(rows):
-            row = dict(zip(KEYS, r, strict=True))
-            row["tally"] = json.loads(row["tally"])
-            out.append({"rank": i + 1, **row})
-        return out
+        return [{**row, "tally": json.loads(row["tally"])} for row in self._rows(n)]
