@@ -17,6 +17,7 @@ has no resting contact."""
 
 from __future__ import annotations
 
+import dataclasses
 import functools
 import math
 import os
@@ -24,6 +25,7 @@ import sys
 from collections.abc import Iterator
 from concurrent.futures import Executor, Future
 from dataclasses import dataclass, field
+from typing import Any
 
 import numpy as np
 
@@ -83,6 +85,23 @@ def release_states(pitch: Pitch, n: int, rng: np.random.Generator) -> tuple[np.n
         rate = np.linalg.norm(w, axis=1)
         w *= np.where(rate > 0, (rate + rng.standard_normal(n) * sc.spin) / np.where(rate > 0, rate, 1), 0.0)[:, None]
     return r, v, w
+
+
+def scattered(pitch: Pitch, rng: np.random.Generator, scatter: Any = None) -> Pitch:
+    """The pitch with one draw of the release scatter (``scatter``, default the pitch's own) for
+    one MuJoCo-path throw. The release becomes explicit: position, velocity and spin as drawn, its
+    spin rate, axis, tilt and aim (resolved when the pitch was loaded) cleared. With no scatter
+    nothing is drawn and the pitch is returned as it is."""
+    p = pitch if scatter is None else pitch.replace(scatter=scatter)
+    sc = p.scatter
+    if not (sc.speed or sc.direction or sc.spin or sc.position):
+        return pitch
+    r, v, w = (a[0] for a in release_states(p, 1, rng))
+    release = dataclasses.replace(
+        pitch.release, position=tuple(r.tolist()), velocity=tuple(v.tolist()), spin=tuple(w.tolist()),
+        spin_rate=None, spin_axis=None, spin_tilt=None, active_spin=None, aim=None, speed=None,
+    )  # fmt: skip
+    return pitch.replace(release=release)
 
 
 def ground_surfaces(pitch: Pitch) -> tuple[tuple[float, float, float] | None, list[tuple[float, float, float, tuple]]]:

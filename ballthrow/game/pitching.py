@@ -15,7 +15,7 @@ from typing import Any
 
 import numpy as np
 
-from ..ensemble.engine import release_states
+from ..ensemble.engine import scattered
 from ..judges import judges_for
 from ..physics.simulate import rng_for
 from ..physics.trajectory import Trajectory
@@ -78,16 +78,6 @@ def base_pitch(choice: Choice) -> Pitch:
     return p.replace(release=release, sim=sim, model=dataclasses.replace(p.model, noise=0.0), name=choice.preset)
 
 
-def scattered(pitch: Pitch, scatter: Any, rng: np.random.Generator) -> Pitch:
-    """One draw of the release scatter (the ensemble engine's rule) applied to the pitch."""
-    r, v, w = release_states(pitch.replace(scatter=scatter), 1, rng)
-    release = dataclasses.replace(
-        pitch.release, position=tuple(r[0].tolist()), velocity=tuple(v[0].tolist()), spin=tuple(w[0].tolist()),
-        spin_rate=None, spin_axis=None, spin_tilt=None, active_spin=None,
-    )  # fmt: skip
-    return pitch.replace(release=release)
-
-
 def sample(traj: Trajectory, rate: float = SAMPLE_RATE) -> dict[str, list[float]]:
     """The path on a uniform grid (plus every event's moment, so a bounce is drawn where it
     happens): position by the step's cubic Hermite, orientation turned by the spin."""
@@ -141,7 +131,7 @@ def play(choice: Choice, level: str, seed: np.random.SeedSequence) -> dict[str, 
     diff = difficulty(level)
     solved = aim.solve(base_pitch(choice), choice.aim_x, choice.aim_z)
     scatter_seed, gust_seed = seed.spawn(2)
-    pitch = scattered(solved.pitch, diff.scatter, rng_for(scatter_seed))
+    pitch = scattered(solved.pitch, rng_for(scatter_seed), diff.scatter)
     pitch = pitch.replace(model=dataclasses.replace(pitch.model, noise=diff.gusts))
     thrown = throw(pitch, gust_seed, judges=JUDGES, scene=_scene(pitch))
     traj = thrown.trajectory

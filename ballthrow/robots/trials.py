@@ -38,23 +38,10 @@ def with_robot(pitch: Pitch, robot: str) -> Pitch:
     return pitch.replace(robots=dataclasses.replace(pitch.robots, use=(*pitch.robots.use, robot)))
 
 
-def scattered(pitch: Pitch, rng: np.random.Generator) -> Pitch:
-    """One draw of the pitch's release scatter (none drawn without ``[scatter]``)."""
-    from ..ensemble.engine import release_states
-
-    sc = pitch.scatter
-    if not (sc.speed or sc.direction or sc.spin or sc.position):
-        return pitch
-    r, v, w = (a[0] for a in release_states(pitch, 1, rng))
-    release = dataclasses.replace(
-        pitch.release, position=tuple(r.tolist()), velocity=tuple(v.tolist()), spin=tuple(w.tolist()),
-        spin_rate=None, spin_axis=None, active_spin=None,
-    )  # fmt: skip
-    return pitch.replace(release=release)
-
-
 def one_catch(pitch: Pitch, seed: np.random.SeedSequence) -> tuple[str, bool]:
     """(the catch judge's reason, whether the true path crossed the zone) for one sample."""
+    from ..ensemble.engine import scattered  # the ensemble engine loads numba: only in the workers
+
     rng = rng_for(seed)
     p = scattered(pitch, rng)
     verdicts = judge(simulate(p, rng=rng))

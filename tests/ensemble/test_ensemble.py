@@ -160,6 +160,28 @@ def test_scatter_has_the_requested_spread():
     assert np.linalg.norm(w, axis=1).std() == pytest.approx(100 * 2 * math.pi / 60, rel=0.05)
 
 
+@pytest.mark.parametrize("axis", [["release.spin_axis=210 deg"], ["release.spin_tilt=1:00"]])
+def test_one_throws_scatter_is_an_explicit_release_however_the_spin_was_given(axis):
+    """``scattered`` (the game's, the workbench's fan and the robots' trials): one draw of the
+    release scatter, with the spin rate, axis or tilt cleared so that the drawn spin stands."""
+    from ballthrow.ensemble.engine import scattered
+
+    p = load_pitch("four-seam", [*axis, "scatter.speed=1 mph", "scatter.spin=100 rpm"])
+    draws = [scattered(p, np.random.default_rng(i)) for i in range(3000)]
+    speeds = np.array([np.linalg.norm(d.release.velocity) for d in draws])
+    rates = np.array([np.linalg.norm(d.release.spin) for d in draws])
+    assert speeds.mean() == pytest.approx(np.linalg.norm(p.release.velocity), abs=3 * 0.44704 / math.sqrt(3000))
+    assert speeds.std() == pytest.approx(0.44704, rel=0.06)
+    assert rates.std() == pytest.approx(100 * 2 * math.pi / 60, rel=0.06)
+    assert {(d.release.spin_rate, d.release.spin_axis, d.release.spin_tilt) for d in draws} == {(None, None, None)}
+    # it flies as drawn: the loaded pitch's own spin, not one rebuilt from a rate and an axis
+    assert draws[0].replace(scatter=p.scatter).release.spin == draws[0].release.spin
+    # and with no scatter nothing is drawn
+    quiet = load_pitch("four-seam", axis)
+    rng = np.random.default_rng(5)
+    assert scattered(quiet, rng) is quiet and rng.random() == np.random.default_rng(5).random()
+
+
 def test_cli_csv_json_and_plot(tmp_path, capsys):
     out = tmp_path / "e.csv"
     assert main(["ensemble", "wild-wind", "-n", "500", "--seed", "3", "--csv", str(out), "--json",

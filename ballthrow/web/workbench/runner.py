@@ -15,7 +15,7 @@ import numpy as np
 
 from ...baseball.movement import attach
 from ...cli import text as report
-from ...ensemble.engine import release_states
+from ...ensemble.engine import scattered
 from ...errors import BallthrowError, InputError
 from ...physics.simulate import rng_for
 from ...physics.trajectory import CSV_HEADER, Trajectory
@@ -141,19 +141,6 @@ def run(raw: dict[str, Any], members: int = 0) -> dict[str, Any]:
         out["noiseless"] = columns(throw(quiet).trajectory)
     out["seconds"] = time.perf_counter() - started
     return out
-
-
-def scattered(pitch: Pitch, rng: np.random.Generator) -> Pitch:
-    """One draw of the release scatter (the ensemble engine's rule); none without a [scatter]."""
-    sc = pitch.scatter
-    if not (sc.speed or sc.direction or sc.spin or sc.position):
-        return pitch
-    r, v, w = (a[0] for a in release_states(pitch, 1, rng))
-    release = dataclasses.replace(
-        pitch.release, position=tuple(r.tolist()), velocity=tuple(v.tolist()), spin=tuple(w.tolist()),
-        spin_rate=None, spin_axis=None, spin_tilt=None, active_spin=None, aim=None, speed=None,
-    )  # fmt: skip
-    return pitch.replace(release=release)
 
 
 def member_seed(seed: int, i: int) -> np.random.SeedSequence:
