@@ -106,14 +106,23 @@ def main(argv: Sequence[str] | None = None) -> int:
     import signal
     import threading
 
+    from .. import interrupts
+
     if threading.current_thread() is threading.main_thread():
-        from .. import interrupts
         from ..physics import callback  # noqa: F401 - registers where interrupts are deferred
 
+        interrupts.pending.clear()  # one run's interrupts (main may run more than once in a process)
         signal.signal(signal.SIGTERM, interrupts.handler(Terminated))  # unwind like Ctrl-C: no partial output
         signal.signal(signal.SIGINT, interrupts.handler(KeyboardInterrupt))
     try:
-        return args.func(args)
+        try:
+            return args.func(args)
+        except Exception:
+            # an interrupt raised inside C code can come out as that code's own error (matplotlib's
+            # Agg renderer turns it into "ValueError: Invalid bounding box"): it is still the interrupt
+            if interrupts.pending:
+                raise interrupts.pending.pop() from None
+            raise
     except RenderError as e:
         retried = _osmesa_retry(argv)
         if retried is not None:

@@ -66,6 +66,34 @@ def test_a_signal_mid_run_leaves_no_partial_file(tmp_path, sig):
         assert _leftovers(out) == [], (name, _leftovers(out))
 
 
+@pytest.mark.parametrize("kind", ["KeyboardInterrupt", "Terminated"])
+def test_an_interrupt_that_c_code_turned_into_its_own_error_is_still_the_interrupt(kind, monkeypatch, capsys):
+    """A signal handler's exception raised inside a C extension can come out as that code's own
+    error: SIGTERM during a plot's draw came out of matplotlib's Agg as "ValueError: Invalid
+    bounding box" (seen once in a fresh clone's run of the test above), a traceback and exit 1."""
+    import argparse
+
+    from ballthrow import interrupts
+    from ballthrow.cli import app
+    from ballthrow.errors import Terminated
+
+    def drawing(args):
+        interrupts.pending.append({"KeyboardInterrupt": KeyboardInterrupt, "Terminated": Terminated}[kind]())
+        raise ValueError("Invalid bounding box")
+
+    parser = argparse.ArgumentParser()
+    parser.set_defaults(func=drawing)
+    monkeypatch.setattr(app, "build_parser", lambda: parser)
+    assert app.main([]) == (130 if kind == "KeyboardInterrupt" else 143)
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "no partial output was left" in err and "Traceback" not in err
+    assert interrupts.pending == []
+    # without an interrupt the same error is the error it is (no interrupt is made up)
+    parser.set_defaults(func=lambda args: (_ for _ in ()).throw(ValueError("a bug")))
+    with pytest.raises(ValueError, match="a bug"):
+        app.main([])
+
+
 def test_a_full_disk_is_one_line_and_no_partial_file(tmp_path):
     """A file-size limit makes the write fail part-way (EFBIG), as a full disk (ENOSPC) would."""
 
