@@ -82,15 +82,18 @@ def bare_pitch_ms(n: int) -> float:
     return 1e3 * statistics.median(times)
 
 
-async def load(url: str, games: int, seconds: float, finished: dict | None = None) -> tuple[list[float], int, int]:
-    """Latencies, pitches/s and the count of failed requests; each finished round's name and
-    final score go into ``finished`` (checked against the high-score table afterwards)."""
+async def closed_loop(url: str, clients: int, seconds: float, start: str, key: str, play: str, body,  # noqa: ANN001
+                      finished: dict | None = None):  # fmt: skip
+    """``clients`` players, each starting a game (POST ``start``, its id the answer's ``key``)
+    and playing it (POST ``play`` with ``body(rng)``) back to back until ``seconds`` are up.
+    Latencies, requests/s and the count of failed requests; each finished game's name and final
+    score go into ``finished`` (checked against the high-score table afterwards)."""
     import httpx
 
     latencies: list[float] = []
     errors = 0
     end = time.perf_counter() + seconds
-    limits = httpx.Limits(max_connections=games + 4, max_keepalive_connections=games + 4)
+    limits = httpx.Limits(max_connections=clients + 4, max_keepalive_connections=clients + 4)
     async with httpx.AsyncClient(base_url=url, limits=limits, timeout=120) as client:
 
         async def player(k: int) -> None:
@@ -100,16 +103,14 @@ async def load(url: str, games: int, seconds: float, finished: dict | None = Non
             while time.perf_counter() < end:
                 if gid is None:
                     rounds += 1
-                    name = f"bench{games}-{k}-{rounds}"
-                    r = await client.post("/api/games", json={"name": name, "difficulty": "normal"})
+                    name = f"bench{clients}-{k}-{rounds}"
+                    r = await client.post(start, json={"name": name, "difficulty": "normal"})
                     if r.status_code != 201:
                         errors += 1
                         continue
-                    gid = r.json()["game"]
-                body = {"pitch": rng.choice(["four-seam", "sinker", "curveball", "slider", "changeup"]),
-                        "aim_x_in": rng.uniform(-8, 8), "aim_z_in": rng.uniform(20, 40)}  # fmt: skip
+                    gid = r.json()[key]
                 t = time.perf_counter()
-                r = await client.post(f"/api/games/{gid}/pitches", json=body)
+                r = await client.post(play.format(id=gid), json=body(rng))
                 dt = time.perf_counter() - t
                 if r.status_code != 200:
                     errors += 1
@@ -122,9 +123,29 @@ async def load(url: str, games: int, seconds: float, finished: dict | None = Non
                     gid = None
 
         t0 = time.perf_counter()
-        await asyncio.gather(*(player(k) for k in range(games)))
+        await asyncio.gather(*(player(k) for k in range(clients)))
         elapsed = time.perf_counter() - t0
     return latencies, int(len(latencies) / min(elapsed, seconds) * 1000) / 1000, errors
+
+
+def pitch_body(rng: random.Random) -> dict:
+    return {"pitch": rng.choice(["four-seam", "sinker", "curveball", "slider", "changeup"]),
+            "aim_x_in": rng.uniform(-8, 8), "aim_z_in": rng.uniform(20, 40)}  # fmt: skip
+
+
+def kick_body(rng: random.Random) -> dict:
+    return {"aim_x_m": rng.uniform(-3.3, 3.3), "aim_z_m": rng.uniform(0.2, 2.3), "speed_kmh": rng.uniform(70, 125),
+            "topspin_rps": rng.uniform(-3, 5), "sidespin_rps": rng.uniform(-8, 8)}  # fmt: skip
+
+
+async def load(url: str, games: int, seconds: float, finished: dict | None = None):  # noqa: ANN201
+    """Pitcher games pitching back to back."""
+    return await closed_loop(url, games, seconds, "/api/games", "game", "/api/games/{id}/pitches", pitch_body, finished)
+
+
+async def load_kicks(url: str, shootouts: int, seconds: float, finished: dict | None = None):  # noqa: ANN201
+    """Shoot-outs kicking back to back (their scores are not in the pitcher's table: ``finished`` stays empty)."""
+    return await closed_loop(url, shootouts, seconds, "/api/penalties", "shootout", "/api/penalties/{id}/kicks", kick_body)
 
 
 def lost_scores(db: str, finished: dict[str, int]) -> int:
@@ -152,46 +173,6 @@ def bare_kick_ms(n: int) -> float:
         play(shot, "normal", np.random.SeedSequence(i))
         times.append(time.perf_counter() - t)
     return 1e3 * statistics.median(times)
-
-
-async def load_kicks(url: str, shootouts: int, seconds: float, finished: dict | None = None) -> tuple[list[float], float, int]:
-    """Latencies, kicks/s and the count of failed requests (``finished`` is the pitcher's)."""
-    import httpx
-
-    latencies: list[float] = []
-    errors = 0
-    end = time.perf_counter() + seconds
-    limits = httpx.Limits(max_connections=shootouts + 4, max_keepalive_connections=shootouts + 4)
-    async with httpx.AsyncClient(base_url=url, limits=limits, timeout=120) as client:
-
-        async def kicker(k: int) -> None:
-            nonlocal errors
-            rng = random.Random(k)
-            sid = None
-            while time.perf_counter() < end:
-                if sid is None:
-                    r = await client.post("/api/penalties", json={"name": f"bench{k}", "difficulty": "normal"})
-                    if r.status_code != 201:
-                        errors += 1
-                        continue
-                    sid = r.json()["shootout"]
-                body = {"aim_x_m": rng.uniform(-3.3, 3.3), "aim_z_m": rng.uniform(0.2, 2.3), "speed_kmh": rng.uniform(70, 125),
-                        "topspin_rps": rng.uniform(-3, 5), "sidespin_rps": rng.uniform(-8, 8)}  # fmt: skip
-                t = time.perf_counter()
-                r = await client.post(f"/api/penalties/{sid}/kicks", json=body)
-                dt = time.perf_counter() - t
-                if r.status_code != 200:
-                    errors += 1
-                    continue
-                if time.perf_counter() < end:
-                    latencies.append(dt)
-                if r.json()["finished"]:
-                    sid = None
-
-        t0 = time.perf_counter()
-        await asyncio.gather(*(kicker(k) for k in range(shootouts)))
-        elapsed = time.perf_counter() - t0
-    return latencies, len(latencies) / min(elapsed, seconds), errors
 
 
 def latency_rows(proc, url: str, loads: list[int], seconds: float, run, bare: float,  # noqa: ANN001
