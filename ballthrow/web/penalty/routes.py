@@ -15,9 +15,7 @@ a shoot-out's kicks are one at a time (a lock per shoot-out), and shoot-outs sha
 from __future__ import annotations
 
 import asyncio
-import secrets
 import time
-from collections import OrderedDict
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -34,6 +32,7 @@ from ..context import Context
 from ..http import ApiError, check_keys, choice, number, read_json, text
 from ..pitcher.routes import _finite
 from ..registry import APIS, PAGES, ApiGroup, Page
+from ..sessions import Sessions
 from . import scene
 from .scores import PenaltyScores
 
@@ -44,7 +43,6 @@ TOPSPIN_RPS = (-10.0, 10.0)  # rev/s; negative is backspin
 SIDESPIN_RPS = (-12.0, 12.0)  # rev/s; positive curls toward +x (the kicker's left)
 DEFAULTS = {"aim_x_m": 0.0, "aim_z_m": 1.22, "speed_kmh": 95.0, "topspin_rps": 0.0, "sidespin_rps": 0.0}
 NAME_LEN = 24
-MAX_SHOOTOUTS = 10_000  # kept in memory; the least recently used go first
 KICK_FIELDS = tuple(DEFAULTS)
 SHOOTOUT_FIELDS = ("name", "difficulty")
 
@@ -63,28 +61,6 @@ class Match:
     def state(self) -> dict[str, Any]:
         return {"shootout": self.id, "name": self.name, "difficulty": self.difficulty,
                 "keeper_dive": penalty.LEVELS[self.difficulty].keeper, **self.round.state()}  # fmt: skip
-
-
-class Matches:
-    """The shoot-outs in play, by id (128-bit random, URL-safe): nothing else finds one."""
-
-    def __init__(self, limit: int = MAX_SHOOTOUTS):
-        self._matches: OrderedDict[str, Match] = OrderedDict()
-        self.limit = limit
-
-    def new(self, name: str, difficulty: str) -> Match:
-        mid = secrets.token_urlsafe(16)
-        self._matches[mid] = match = Match(mid, name, difficulty, secrets.randbits(128))
-        while len(self._matches) > self.limit:
-            self._matches.popitem(last=False)
-        return match
-
-    def get(self, mid: str) -> Match:
-        match = self._matches.get(mid)
-        if match is None:
-            raise ApiError(404, "unknown shoot-out (it never existed, or it was dropped to make room)", "shootout")
-        self._matches.move_to_end(mid)
-        return match
 
 
 def parse_kick(body: dict[str, Any]) -> penalty.Shot:
@@ -126,7 +102,7 @@ def warm_up() -> None:
 
 
 def routes(ctx: Context) -> list[BaseRoute]:
-    matches = ctx.state.setdefault("penalty", Matches())
+    matches = ctx.state.setdefault("penalty", Sessions(Match, "shoot-out", "shootout"))
     scores = PenaltyScores(ctx.scores.path)  # the game's database, a table of its own
 
     async def create(request: Request) -> JSONResponse:

@@ -15,9 +15,7 @@ from __future__ import annotations
 import asyncio
 import functools
 import math
-import secrets
 import time
-from collections import OrderedDict
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -33,6 +31,7 @@ from ...units import INCH, MPH, RADS_TO_RPM
 from ..context import Context
 from ..http import ApiError, check_keys, choice, number, read_json, text
 from ..registry import APIS, PAGES, ApiGroup, Page
+from ..sessions import Sessions
 
 SPEED_MPH = (20.0, 110.0)
 SPIN_RPM = (0.0, 4000.0)
@@ -40,7 +39,6 @@ AXIS_DEG = (0.0, 360.0)
 AIM_X_IN = (-30.0, 30.0)  # the board is 17 in wide: a foot and more of room either side
 AIM_Z_IN = (6.0, 66.0)
 NAME_LEN = 24
-MAX_GAMES = 10_000  # games kept in memory; the least recently used go first
 PITCH_FIELDS = ("pitch", "speed_mph", "spin_rpm", "spin_axis_deg", "aim_x_in", "aim_z_in")
 GAME_FIELDS = ("name", "difficulty")
 
@@ -58,29 +56,6 @@ class Game:
 
     def state(self) -> dict[str, Any]:
         return {"game": self.id, "name": self.name, "difficulty": self.difficulty, **self.round.state()}
-
-
-class Games:
-    """The games in play, by id (128-bit random, URL-safe): nothing else finds one."""
-
-    def __init__(self, limit: int = MAX_GAMES):
-        self._games: OrderedDict[str, Game] = OrderedDict()
-        self.limit = limit
-
-    def new(self, name: str, difficulty: str) -> Game:
-        gid = secrets.token_urlsafe(16)
-        game = Game(gid, name, difficulty, secrets.randbits(128))
-        self._games[gid] = game
-        while len(self._games) > self.limit:
-            self._games.popitem(last=False)
-        return game
-
-    def get(self, gid: str) -> Game:
-        game = self._games.get(gid)
-        if game is None:
-            raise ApiError(404, "unknown game (it never existed, or it was dropped to make room)", "game")
-        self._games.move_to_end(gid)
-        return game
 
 
 @functools.cache
@@ -135,7 +110,7 @@ def config() -> dict[str, Any]:
 
 
 def routes(ctx: Context) -> list[BaseRoute]:
-    games = ctx.state.setdefault("pitcher", Games())
+    games = ctx.state.setdefault("pitcher", Sessions(Game, "game", "game"))
 
     async def create(request: Request) -> JSONResponse:
         body = await read_json(request)
