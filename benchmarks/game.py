@@ -66,20 +66,24 @@ def start_server(workers: int | None) -> tuple[subprocess.Popen, str, str]:
     raise SystemExit("the server did not answer within 180 s")
 
 
-def bare_pitch_ms(n: int) -> float:
+def bare_ms(play, choice, n: int) -> float:  # noqa: ANN001
+    """Median ms of ``play(choice, "normal", seed)`` in this process, after one call that compiles."""
     import numpy as np
 
-    from ballthrow.game.pitching import Choice, play
-    from ballthrow.units import INCH, MPH
-
-    c = Choice("four-seam", 94 * MPH, 240.9, 210.0, 0.0, 30 * INCH)
-    play(c, "normal", np.random.SeedSequence(0))  # compile
+    play(choice, "normal", np.random.SeedSequence(0))
     times = []
     for i in range(n):
         t = time.perf_counter()
-        play(c, "normal", np.random.SeedSequence(i))
+        play(choice, "normal", np.random.SeedSequence(i))
         times.append(time.perf_counter() - t)
     return 1e3 * statistics.median(times)
+
+
+def bare_pitch_ms(n: int) -> float:
+    from ballthrow.game.pitching import Choice, play
+    from ballthrow.units import INCH, MPH
+
+    return bare_ms(play, Choice("four-seam", 94 * MPH, 240.9, 210.0, 0.0, 30 * INCH), n)
 
 
 async def closed_loop(url: str, clients: int, seconds: float, start: str, key: str, play: str, body,  # noqa: ANN001
@@ -161,18 +165,9 @@ def lost_scores(db: str, finished: dict[str, int]) -> int:
 
 
 def bare_kick_ms(n: int) -> float:
-    import numpy as np
-
     from ballthrow.game.penalty import Shot, play
 
-    shot = Shot(2.5, 1.5, 27.0, 1.0, 3.0)
-    play(shot, "normal", np.random.SeedSequence(0))  # compile
-    times = []
-    for i in range(n):
-        t = time.perf_counter()
-        play(shot, "normal", np.random.SeedSequence(i))
-        times.append(time.perf_counter() - t)
-    return 1e3 * statistics.median(times)
+    return bare_ms(play, Shot(2.5, 1.5, 27.0, 1.0, 3.0), n)
 
 
 def latency_rows(proc, url: str, loads: list[int], seconds: float, run, bare: float,  # noqa: ANN001
