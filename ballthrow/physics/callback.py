@@ -35,8 +35,6 @@ _handlers: dict[int, PassiveForces] = {}  # mjData address -> the simulation's h
 _lock = threading.Lock()
 
 
-
-
 def _dispatch(model: int, data: int) -> None:
     try:
         handler = _handlers.get(data)
@@ -110,9 +108,7 @@ class PassiveForces:
         except Exception as e:  # noqa: BLE001 - raised by check() in the caller's thread
             if self.error is None:
                 self.error = e
-        except BaseException as e:  # noqa: BLE001 - an interrupt: check() re-raises it as it is
-            if e not in interrupts.pending:
-                interrupts.pending.append(e)
+        # an interrupt (BaseException) goes on to _dispatch, which keeps it for check()
 
     def check(self, t: float) -> None:
         """Re-raise an interrupt that arrived while MuJoCo ran the callback (ctypes would have

@@ -172,7 +172,6 @@ def simulate(
             v = a[7:10] + acc * tau
             n_ = contacts.normal[g]
             rot = np.empty(9)
-            rot = np.empty(9)
             mujoco.mju_quat2Mat(rot, a[3:7])
             rot = rot.reshape(3, 3)
             impactor = scene.impactor_of[g] if scene.impactor_of else None
@@ -230,29 +229,21 @@ def simulate(
             for c in controllers:
                 c.act(model, data)
             speed = math.sqrt(sum(x * x for x in data.qvel[ids.dof : ids.dof + 3].tolist()))
-            if nearest < APPROACH_STEPS * contacts.approach_speed(data, speed) * h + 1e-3:
-                model.opt.timestep = h / n_sub
-                try:
-                    for _ in range(n_sub):
-                        mujoco.mj_step(model, data)
-                        cb.check(data.time)
-                        for c in followers:
-                            c.follow(model, data)
-                        j = rec.record()  # may grow the arrays: index them after
-                        check_health(pitch, data, rec.state[j], warnings)
-                        rec.sense()
-                        nearest = scan()
-                finally:
-                    model.opt.timestep = h
-            else:
-                mujoco.mj_step(model, data)
-                cb.check(data.time)
-                for c in followers:
-                    c.follow(model, data)
-                j = rec.record()
-                check_health(pitch, data, rec.state[j], warnings)
-                rec.sense()
-                nearest = scan()
+            near = nearest < APPROACH_STEPS * contacts.approach_speed(data, speed) * h + 1e-3
+            sub = n_sub if near else 1  # sub-steps while a solid geom is within reach
+            model.opt.timestep = h / sub
+            try:
+                for _ in range(sub):
+                    mujoco.mj_step(model, data)
+                    cb.check(data.time)
+                    for c in followers:
+                        c.follow(model, data)
+                    j = rec.record()  # may grow the arrays: index them after
+                    check_health(pitch, data, rec.state[j], warnings)
+                    rec.sense()
+                    nearest = scan()
+            finally:
+                model.opt.timestep = h
             k += 1
             s = rec.state[rec.k]
             for i in sorted(live):
