@@ -30,21 +30,20 @@ class Moments:
             return
         mb = x.mean(axis=0)
         db = x - mb
-        m2b = db.T @ db
-        delta = mb - self.mean
-        n = self.n + nb
-        self.mean = self.mean + delta * (nb / n)
-        self.m2 = self.m2 + m2b + np.outer(delta, delta) * (self.n * nb / n)
-        self.n = n
+        self._fold(nb, mb, db.T @ db)
 
     def merge(self, other: Moments) -> None:
         """Fold in another sample's moments (Chan et al.): the same as :meth:`add` of its rows."""
         if other.n == 0:
             return
-        delta = other.mean - self.mean
-        n = self.n + other.n
-        self.mean = self.mean + delta * (other.n / n)
-        self.m2 = self.m2 + other.m2 + np.outer(delta, delta) * (self.n * other.n / n)
+        self._fold(other.n, other.mean, other.m2)
+
+    def _fold(self, nb: int, mb: np.ndarray, m2b: np.ndarray) -> None:
+        """Chan et al.'s pairwise update with a sample of nb rows, mean mb and M2 m2b."""
+        delta = mb - self.mean
+        n = self.n + nb
+        self.mean = self.mean + delta * (nb / n)
+        self.m2 = self.m2 + m2b + np.outer(delta, delta) * (self.n * nb / n)
         self.n = n
 
     @property
