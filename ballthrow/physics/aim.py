@@ -11,7 +11,6 @@ left out (the aim is where the ball would go)."""
 
 from __future__ import annotations
 
-import dataclasses
 import functools
 import math
 
@@ -127,14 +126,10 @@ def resolve_aim(pitch):  # noqa: ANN001, ANN201 - Pitch -> Pitch
         raise InputError("release.aim: needs a speed (release.speed, or a nonzero release.velocity)")
     v = solve(pitch, np.array([r.aim]), speed)[0]
     # the spin vector as solved with (a spin_rate / axis would otherwise follow the new velocity)
-    frozen = dataclasses.replace(r, velocity=tuple(float(x) for x in v), spin=r.spin, spin_rate=None, spin_axis=None,
-                                 spin_tilt=None, active_spin=None)  # fmt: skip
-    return pitch.replace(release=frozen)
+    return pitch.replace(release=r.explicit(velocity=tuple(float(x) for x in v)))
 
 
 def aimed(pitch, aim: tuple[float, float], speed: float | None = None):  # noqa: ANN001, ANN201
     """The same pitch aimed elsewhere (and at another speed), its spin vector kept."""
-    r = dataclasses.replace(pitch.release, aim=tuple(aim), speed=speed if speed is not None else pitch.release.speed,
-                            spin=pitch.release.spin, spin_rate=None, spin_axis=None, spin_tilt=None,
-                            active_spin=None)  # fmt: skip
+    r = pitch.release.explicit(aim=tuple(aim), speed=speed if speed is not None else pitch.release.speed)
     return resolve_aim(pitch.replace(release=r))

@@ -132,6 +132,13 @@ class Release:
             return axis_from_tilt(self.spin_tilt)
         return 180.0 if self.spin_axis is None else self.spin_axis
 
+    def explicit(self, **changes: Any) -> Release:
+        """This release with its spin vector given outright, then ``changes``: the spin rate, axis,
+        tilt and efficiency are cleared, so a new velocity (an aim solved, a scatter drawn, a bat's
+        launch) leaves the spin as it is and a new ``spin`` stands as given."""
+        return dataclasses.replace(self, **{"spin": self.spin, **changes}, spin_rate=None, spin_axis=None,
+                                   spin_tilt=None, active_spin=None)  # fmt: skip
+
     def mirrored(self) -> Release:
         """The same release by the other hand: mirrored across x = 0, exactly."""
         other = HANDS[1 - HANDS.index(self.hand)]

@@ -51,10 +51,7 @@ FLIGHT = JUDGES.add("flight", FlightJudge())
 def flight_pitch(base: Pitch, speed: float, launch_angle: float, spray_angle: float, backspin: float, sidespin: float) -> Pitch:
     """``base`` (its ball, air and step) launched as a batted ball in the field."""
     v, w = launch(speed, launch_angle, spray_angle, backspin, sidespin)
-    release = dataclasses.replace(
-        base.release, position=LAUNCH_POINT, velocity=tuple(v.tolist()), spin=tuple(w.tolist()),
-        spin_rate=None, spin_axis=None, active_spin=None,
-    )  # fmt: skip
+    release = base.release.explicit(position=LAUNCH_POINT, velocity=tuple(v.tolist()), spin=tuple(w.tolist()))
     sim = dataclasses.replace(base.sim, duration=max(base.sim.duration, FLIGHT_DURATION))
     robots = dataclasses.replace(base.robots, use=())
     return base.replace(scene="field", name="batted-ball", release=release, sim=sim, robots=robots)

@@ -9,7 +9,6 @@ interval. Seen as the kicker sees it: +x (the keeper's right, the kicker's left)
 
 from __future__ import annotations
 
-import dataclasses
 import os
 from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
@@ -52,8 +51,7 @@ def scoring_grid(pitch: Pitch, per_cell: int, seed: int | None = None, workers: 
     base = pitch.sim.seed if seed is None else seed
     jobs = []
     for i, (target, v) in enumerate(zip(targets, velocities, strict=True)):
-        r = dataclasses.replace(pitch.release, aim=tuple(target), velocity=tuple(float(c) for c in v),
-                                spin=pitch.release.spin, spin_rate=None, spin_axis=None, active_spin=None)  # fmt: skip
+        r = pitch.release.explicit(aim=tuple(target), velocity=tuple(float(c) for c in v))
         seeds = engine.chunk_seeds(int(np.random.SeedSequence([base, i]).generate_state(1)[0]), per_cell)
         sizes = [min(engine.CHUNK, per_cell - j * engine.CHUNK) for j in range(len(seeds))]
         jobs += [(i, pitch.replace(release=r), size, ss) for size, ss in zip(sizes, seeds, strict=True)]
