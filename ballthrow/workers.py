@@ -24,7 +24,7 @@ def process_pool(workers: int) -> ProcessPoolExecutor:
     return ProcessPoolExecutor(workers, initializer=_ignore_interrupts)
 
 
-def broken(what: str, e: BrokenProcessPool) -> RunError:
+def broken(what: str) -> RunError:
     return RunError(f"a worker process died while running {what} (killed, or out of memory); nothing was written")
 
 

@@ -215,8 +215,8 @@ def replay_pairs(
                 interrupts.raise_pending()
                 yield from zip(chunk, results, strict=True)
                 bar.update(len(chunk))
-        except BrokenProcessPool as e:
-            raise broken("the Statcast replay", e) from None
+        except BrokenProcessPool:
+            raise broken("the Statcast replay") from None
         finally:
             for _, future in pending:
                 future.cancel()

@@ -68,8 +68,7 @@ def cmd_ensemble(args: argparse.Namespace) -> int:
 
     pitch = pitch_from(args)
     check_run_args(args, 100_000_000)
-    if pitch.sim.integrator not in ("RK4", "Euler"):
-        raise InputError(f"sim.integrator: the ensemble engine runs RK4 or Euler, not {pitch.sim.integrator}")
+    ensemble.check_engine(pitch)
     if args.csv:
         check_writable(args.csv)
     if args.plot:

@@ -39,13 +39,14 @@ def cmd_sweep(args: argparse.Namespace) -> int:
     """Sweep pitch keys over a grid: one ensemble per point, strike probability and movement."""
     import time
 
+    from ..ensemble.engine import check_engine
     from ..sweep import plot
     from ..sweep.checkpoint import path_for
     from ..sweep.executors import check
     from ..sweep.grid import Grid, parse_grid, parse_values
     from ..sweep.output import check_format
     from ..sweep.plan import CHUNK
-    from ..sweep.run import Sweep, check_engine, write
+    from ..sweep.run import Sweep, write
 
     check(args.executor, args.workers, args.scheduler, args.dashboard)
     check_format(args.out)

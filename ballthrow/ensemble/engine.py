@@ -17,8 +17,6 @@ has no resting contact."""
 
 from __future__ import annotations
 
-import dataclasses
-import functools
 import math
 import os
 import sys
@@ -31,7 +29,7 @@ import numpy as np
 
 from .. import interrupts
 from ..baseball.ensemble_rule import BALL, BOUNCED, CALL_NAMES, NO_CALL, STRIKE  # noqa: F401 - re-exported
-from ..physics.impact import IMPACT_SPEED, SURFACES, impact
+from ..physics.impact import IMPACT_SPEED, impact
 from ..physics.laws import law_for
 from ..physics.noise import process_for
 from ..physics.path import hermite, hermite_crossing, touchdown_delay
@@ -40,7 +38,7 @@ from ..pitch import Pitch
 from ..scene.registry import ARENAS
 from ..workers import BrokenProcessPool, broken, process_pool
 from . import compiled, kernel
-from .obstacles import meet, obstacles_for, scene_key
+from .obstacles import meet, obstacles_for
 from .rules import EnsembleRule, Events, rule_for
 from .stats import Moments
 
@@ -97,26 +95,29 @@ def scattered(pitch: Pitch, rng: np.random.Generator, scatter: Any = None) -> Pi
     if not (sc.speed or sc.direction or sc.spin or sc.position):
         return pitch
     r, v, w = (a[0] for a in release_states(p, 1, rng))
-    release = dataclasses.replace(
-        pitch.release, position=tuple(r.tolist()), velocity=tuple(v.tolist()), spin=tuple(w.tolist()),
-        spin_rate=None, spin_axis=None, spin_tilt=None, active_spin=None, aim=None, speed=None,
-    )  # fmt: skip
+    release = pitch.release.explicit(position=tuple(r.tolist()), velocity=tuple(v.tolist()), spin=tuple(w.tolist()),
+                                     aim=None, speed=None)  # fmt: skip
     return pitch.replace(release=release)
 
 
 def ground_surfaces(pitch: Pitch) -> tuple[tuple[float, float, float] | None, list[tuple[float, float, float, tuple]]]:
-    """The arena's ground: its own surface's (e, mu, kappa) and its patches (x, y, radius, params)."""
-    return _ground_surfaces(scene_key(pitch))
+    """The arena's ground: its own surface's (e, mu, kappa) and its patches (x, y, radius, params),
+    from the scene the obstacles were read from (compiled once per process and scene)."""
+    return obstacles_for(pitch).ground
 
 
-@functools.lru_cache(maxsize=8)
-def _ground_surfaces(pitch: Pitch) -> tuple[tuple[float, float, float] | None, list[tuple[float, float, float, tuple]]]:
-    from ..scene.assemble import compile_scene
+INTEGRATORS = ("RK4", "Euler")  # what the compiled step integrates with
 
-    scene = compile_scene(pitch, instruments=False)
-    own = scene.surface_of[scene.ground_geom] if scene.ground_geom >= 0 else None
-    params = SURFACES.get(own).params if own else None
-    return params, [(x, y, r, SURFACES.get(sf).params) for sf, x, y, r in scene.patches]
+
+def check_engine(pitch: Pitch) -> None:
+    """What the ensemble engine can fly (the ensemble and the sweep check it before running)."""
+    from ..errors import InputError
+
+    if pitch.robots.use:
+        raise InputError(f"robots.use: the ensemble engine flies balls alone, without robots "
+                         f"({', '.join(pitch.robots.use)}); use `ballthrow catch PITCH -n N` for the catcher")  # fmt: skip
+    if pitch.sim.integrator not in INTEGRATORS:
+        raise InputError(f"sim.integrator: the ensemble engine runs RK4 or Euler, not {pitch.sim.integrator}")
 
 
 def run_chunk(pitch: Pitch, n: int, seed: np.random.SeedSequence) -> np.ndarray:
@@ -138,7 +139,7 @@ def run_chunk(pitch: Pitch, n: int, seed: np.random.SeedSequence) -> np.ndarray:
     watch = rule.plane_y is not None
     plane_y = rule.plane_y if watch else 0.0
     rk4 = pitch.sim.integrator == "RK4"
-    if pitch.sim.integrator not in ("RK4", "Euler"):
+    if pitch.sim.integrator not in INTEGRATORS:
         raise NotImplementedError("the ensemble engine integrates with RK4 or Euler")
     obs = obstacles_for(pitch)
 
@@ -150,6 +151,8 @@ def run_chunk(pitch: Pitch, n: int, seed: np.random.SeedSequence) -> np.ndarray:
     plans = obs.initial_plans(n, seed)
     if obs.decide_step == 0:
         obs.decide(plans, r, v)
+    posed = np.maximum(plans, 0)  # each ball's plan, undecided ones posed as plan 0 (new when decided)
+    coefficients = [np.asarray(process.step_coefficients(k)) for k in (0, 1)]  # the first step's, every later one's
     out = np.full((n, 9), np.nan)
     out[:, 0] = steps * h
     cross_t = np.full(n, np.inf)
@@ -161,12 +164,13 @@ def run_chunk(pitch: Pitch, n: int, seed: np.random.SeedSequence) -> np.ndarray:
     ta, tb, t_lo, t_hi = (target.a, target.b, target.t_lo, target.t_hi) if target else (0.0, 0.0, 0.0, 0.0)
     for k in range(steps):
         caps = obs.at(k + 1)
-        flagged = step(params, r, v, w, rng, process.std, band, np.asarray(process.step_coefficients(k)), active,
-                       flags, touched, hit, np.maximum(plans, 0), caps, obs.y_range, r_prev, v_prev, h, 1.0 / m, g,
+        flagged = step(params, r, v, w, rng, process.std, band, coefficients[min(k, 1)], active,
+                       flags, touched, hit, posed, caps, obs.y_range, r_prev, v_prev, h, 1.0 / m, g,
                        decay, rk4, ground, watch, target is not None, radius, plane_y, rule.pass_y, ta, tb, t_lo,
                        t_hi)  # fmt: skip
         if obs.decide_step == k + 1:
             obs.decide(plans, r, v)
+            posed = np.maximum(plans, 0)
         gone = rule.done(r, v)
         if gone is not None and (gone := np.flatnonzero(gone & active & (flags == 0))).size:
             _finish(gone, (k + 1) * h, r, v, active, out)
@@ -306,13 +310,7 @@ def run(
     on the seed alone, never on the executor or the number of workers."""
     from tqdm import tqdm
 
-    if pitch.robots.use:
-        from ..errors import InputError
-
-        raise InputError(
-            f"robots.use: the ensemble engine flies balls alone, without robots ({', '.join(pitch.robots.use)}); "
-            "use `ballthrow catch PITCH -n N` for many pitches against the catcher"
-        )
+    check_engine(pitch)
     seed = pitch.sim.seed if seed is None else seed
     seeds = chunk_seeds(seed, n, chunk)
     sizes = [min(chunk, n - i * chunk) for i in range(len(seeds))]
@@ -351,8 +349,8 @@ def _in_order(
             bar.update(len(rows))
             yield start, rows
             start += len(rows)
-    except BrokenProcessPool as e:  # from result() or from submit(): a worker died
-        raise broken("the ensemble", e) from None
+    except BrokenProcessPool:  # from result() or from submit(): a worker died
+        raise broken("the ensemble") from None
     finally:
         for f in pending:
             f.cancel()

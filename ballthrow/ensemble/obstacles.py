@@ -34,6 +34,10 @@ class Obstacles:
         scene = compile_scene(pitch, instruments=False)
         model = scene.model
         self.pitch = pitch
+        # the ground: its own surface's (e, mu, kappa) and its patches (x, y, radius, params)
+        own = scene.surface_of[scene.ground_geom] if scene.ground_geom >= 0 else None
+        self.ground = (SURFACES.get(own).params if own else None,
+                       [(x, y, r, SURFACES.get(sf).params) for sf, x, y, r in scene.patches])  # fmt: skip
         self.geoms = [g for g in range(model.ngeom) if scene.event_of[g] and int(model.geom_type[g]) in SHAPES]
         self.kinds = [scene.event_of[g] for g in self.geoms]
         self.surfaces = [SURFACES.get(s).params if (s := scene.surface_of[g]) else None for g in self.geoms]

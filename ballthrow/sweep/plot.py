@@ -55,14 +55,12 @@ def _edges(x: np.ndarray) -> np.ndarray:
     return np.concatenate([[2 * x[0] - mid[0]], mid, [2 * x[-1] - mid[-1]]])
 
 
-def _coords(ax: Axis) -> tuple[np.ndarray, np.ndarray, list[str] | None]:
-    """Cell centres and edges, and tick labels for a categorical axis."""
+def _coords(ax: Axis) -> tuple[np.ndarray, list[str] | None]:
+    """Cell centres, and tick labels for a categorical axis."""
     if _numeric(ax):
-        x = np.asarray(ax.shown, float)
-        return x, _edges(x), None
-    x = np.arange(len(ax), dtype=float)
+        return np.asarray(ax.shown, float), None
     labels = [str(v) if ax.names else f"{v:g}" for v in ax.shown]
-    return x, _edges(x), labels
+    return np.arange(len(ax), dtype=float), labels
 
 
 def _label(ax: Axis) -> str:
@@ -99,8 +97,8 @@ def draw(sweep: Sweep, data: dict[str, list], out_dir: str | Path) -> Path:
 
 
 def _heat(ax, ya: Axis, xa: Axis, z: np.ndarray, h: HeatMap, title: str, fig) -> None:  # noqa: ANN001
-    x, _, xl = _coords(xa)
-    y, _, yl = _coords(ya)
+    x, xl = _coords(xa)
+    y, yl = _coords(ya)
     order_x, order_y = np.argsort(x), np.argsort(y)
     z = z[np.ix_(order_y, order_x)]
     x, y = x[order_x], y[order_y]
@@ -134,7 +132,7 @@ def _heat(ax, ya: Axis, xa: Axis, z: np.ndarray, h: HeatMap, title: str, fig) ->
 
 
 def _line(ax, xa: Axis, z: np.ndarray, band, title: str) -> None:  # noqa: ANN001
-    x, _, labels = _coords(xa)
+    x, labels = _coords(xa)
     ax.plot(x, z, "o-", ms=3)
     if band is not None:
         ax.fill_between(x, band[0], band[1], alpha=0.3, label="95% interval")

@@ -28,17 +28,7 @@ from .output import check_format, open_table
 from .plan import CHUNK, Task, chunk_task, point_task, tasks
 from .summary import Column, PointSummary, summaries_for
 
-ENGINE_INTEGRATORS = ("RK4", "Euler")
 MAX_N = 100_000_000
-
-
-def check_engine(pitch: Pitch) -> None:
-    """What the ensemble engine can integrate (checked at every grid value before running)."""
-    if pitch.robots.use:
-        raise InputError(f"robots.use: the ensemble engine flies balls alone, without robots "
-                         f"({', '.join(pitch.robots.use)}); use `ballthrow catch PITCH -n N` for the catcher")  # fmt: skip
-    if pitch.sim.integrator not in ENGINE_INTEGRATORS:
-        raise InputError(f"sim.integrator: the ensemble engine runs RK4 or Euler, not {pitch.sim.integrator}")
 
 
 @dataclass
@@ -153,8 +143,8 @@ def rows(sweep: Sweep, ex: Executors, first: int = 0, on_task: Callable[[Task], 
         while pending:
             if (done := consume()) is not None:
                 yield done
-    except BrokenProcessPool as e:  # from result() or from submit(): a worker died
-        raise broken("the sweep", e) from None
+    except BrokenProcessPool:  # from result() or from submit(): a worker died
+        raise broken("the sweep") from None
     finally:
         for _, f in pending:
             f.cancel()
