@@ -12,6 +12,7 @@ from collections.abc import Callable, Sequence
 
 from ..errors import BallthrowError, InputError, RenderError, RunError, Terminated
 from ..pitch.loading import load_pitch
+from ..workers import BrokenProcessPool, broken
 
 EXIT_USAGE = 2
 
@@ -131,6 +132,9 @@ def main(argv: Sequence[str] | None = None) -> int:
         return EXIT_USAGE
     except RunError as e:
         print(f"ballthrow: error: {e}", file=sys.stderr)
+        return EXIT_FAILED
+    except BrokenProcessPool:  # any command's pool (the long ones name what died: workers.broken)
+        print(f"ballthrow: error: {broken('the command')}", file=sys.stderr)
         return EXIT_FAILED
     except BallthrowError as e:
         print(f"ballthrow: error: {e}", file=sys.stderr)

@@ -21,7 +21,7 @@ import os
 import re
 import sys
 from collections.abc import Iterator
-from concurrent.futures import Executor, ProcessPoolExecutor
+from concurrent.futures import Executor
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -35,6 +35,7 @@ from ..outputs import atomic_text, check_writable
 from ..physics.simulate import simulate
 from ..pitch import Model, Pitch, Release, Sim, Zone
 from ..units import M_TO_FT, M_TO_IN, MPS_TO_MPH, RADS_TO_RPM
+from ..workers import process_pool
 from .measure import Measured, groups
 
 DRAGS = ("measured", "model")
@@ -289,7 +290,7 @@ def fit_all(
     args = [(m, drag) for m in measured]
     with tqdm(total=len(args), unit="pitch type", disable=not progress, file=sys.stderr) as bar, contextlib.ExitStack() as stack:
         if executor is None and workers > 1:
-            executor = stack.enter_context(ProcessPoolExecutor(workers))
+            executor = stack.enter_context(process_pool(workers))  # workers leave Ctrl-C to this process
         results = map(_fit_args, args) if executor is None else executor.map(_fit_args, args)
         for res in results:
             bar.update(1)

@@ -13,7 +13,7 @@ import math
 import os
 from collections import Counter
 from collections.abc import Callable, Iterator
-from concurrent.futures import Executor, ProcessPoolExecutor
+from concurrent.futures import Executor
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -24,6 +24,7 @@ from ..errors import InputError
 from ..judges import judge
 from ..physics.simulate import rng_for, simulate
 from ..pitch import Pitch
+from ..workers import process_pool
 from .catch import REASONS
 
 CHUNK = 8  # samples per task
@@ -97,7 +98,7 @@ def _results(pitch: Pitch, chunks: list, workers: int | None, executor: Executor
         for c in chunks:
             yield _chunk(pitch, c)
         return
-    pool = executor or ProcessPoolExecutor(max_workers=workers)
+    pool = executor or process_pool(workers)  # workers leave Ctrl-C to this process
     try:
         futures = [pool.submit(_chunk, pitch, c) for c in chunks]
         for f in futures:  # in order: the summary does not depend on who finished first

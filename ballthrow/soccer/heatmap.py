@@ -10,7 +10,6 @@ interval. Seen as the kicker sees it: +x (the keeper's right, the kicker's left)
 from __future__ import annotations
 
 import os
-from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
 from typing import Any
 
@@ -27,6 +26,7 @@ from ..ensemble.stats import wilson_interval  # noqa: E402
 from ..outputs import atomic_path  # noqa: E402
 from ..physics.aim import solve  # noqa: E402
 from ..pitch import Pitch  # noqa: E402
+from ..workers import process_pool  # noqa: E402
 from . import geometry as geo  # noqa: E402
 
 GRID = (11, 5)  # aim points across and up
@@ -57,7 +57,7 @@ def scoring_grid(pitch: Pitch, per_cell: int, seed: int | None = None, workers: 
         jobs += [(i, pitch.replace(release=r), size, ss) for size, ss in zip(sizes, seeds, strict=True)]
     engine.run_chunk(jobs[0][1], 1, jobs[0][3])  # compile and fill the caches before the pool forks
     goals = np.zeros(len(targets), dtype=int)
-    with ProcessPoolExecutor(max(1, workers or os.cpu_count() or 1)) as pool:
+    with process_pool(max(1, workers or os.cpu_count() or 1)) as pool:  # workers leave Ctrl-C to this process
         futures = [(i, pool.submit(engine.run_chunk, p, size, ss)) for i, p, size, ss in jobs]
         for i, f in futures:
             goals[i] += int(f.result()[:, 10].sum())
