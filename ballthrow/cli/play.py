@@ -21,11 +21,17 @@ def _setup(p: argparse.ArgumentParser) -> None:
 @command("play", _setup)
 def cmd_play(args: argparse.Namespace) -> int:
     """Start the pitcher game's server, print its URL and open the browser."""
-    from ..errors import InputError
     from ..web.server import serve
+
+    check_server_args(args)
+    return serve(args.host, args.port, args.db, args.workers, args.browser, args.rate_limit)
+
+
+def check_server_args(args: argparse.Namespace) -> None:
+    """The server options' ranges (``play`` and ``workbench`` take the same ones)."""
+    from ..errors import InputError
 
     if args.workers is not None and not 1 <= args.workers <= 64:
         raise InputError(f"--workers {args.workers}: must be 1 .. 64")
     if args.rate_limit is not None and not 0 <= args.rate_limit <= 100_000:
         raise InputError(f"--rate-limit {args.rate_limit:g}: must be 0 .. 100000")
-    return serve(args.host, args.port, args.db, args.workers, args.browser, args.rate_limit)

@@ -16,10 +16,10 @@ def _setup(p: argparse.ArgumentParser) -> None:
 @command("workbench", _setup)
 def cmd_workbench(args: argparse.Namespace) -> int:
     """Start the server and open the workbench at /workbench (with PITCH and --set, that pitch)."""
-    from ..errors import InputError
     from ..web.server import serve
     from ..web.workbench.links import link
+    from .play import check_server_args
 
-    if args.workers is not None and not 1 <= args.workers <= 64:
-        raise InputError(f"--workers {args.workers}: must be 1 .. 64")
-    return serve(args.host, args.port, args.db, args.workers, args.browser, path=link(args.pitch, args.overrides))
+    check_server_args(args)
+    return serve(args.host, args.port, args.db, args.workers, args.browser, args.rate_limit,
+                 path=link(args.pitch, args.overrides))  # fmt: skip
