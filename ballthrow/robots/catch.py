@@ -24,6 +24,7 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+from ..baseball.umpire import GROUND_KINDS
 from ..baseball.zone import PLATE_FRONT_Y
 from ..judges.base import JUDGES, EventRule, Judge, StopRule
 from ..physics.trajectory import Trajectory
@@ -37,7 +38,6 @@ REST_SPEED = 1.0  # m/s: "at rest relative to the mitt"
 HOLD = 0.100  # s
 GAP = 0.005  # s: longest break in the pocket's contact within a hold
 SETTLE = 0.32  # s after the ball passes the plate
-GROUND_KINDS = ("ground", "mound")
 REASONS = ("caught", "in_the_dirt", "dropped", "out_of_reach", "late", "short", "batted")
 KEEP_WATCHING = ("ground", "mound", "glove")  # contacts after which a catch can still come
 

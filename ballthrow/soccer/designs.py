@@ -74,8 +74,3 @@ def kinematic_viscosity(temperature: float, density: float) -> float:
     273.15 K, S = 110.4 K)."""
     mu = 1.716e-5 * (temperature / 273.15) ** 1.5 * (273.15 + 110.4) / (temperature + 110.4)
     return mu / density
-
-
-def reynolds(speed: float, diameter: float, nu: float) -> float:
-    return speed * diameter / nu
-

@@ -23,7 +23,7 @@ from ..physics.trajectory import Trajectory
 from ..scene.entity import Entity
 from ..units import MPS_TO_KMH
 from . import geometry as geo
-from .outcomes import NO_THEN, OUTCOMES, classify
+from .outcomes import NO_THEN, OUTCOMES, TOUCH_KINDS, classify
 
 if TYPE_CHECKING:
     from ..pitch import Pitch
@@ -31,7 +31,6 @@ if TYPE_CHECKING:
 
 MOUTH = Entity(name="goal_mouth", mjcf="instruments/goal_mouth.xml")
 MOUTH_PREFIX = "goal/"
-TOUCH_KINDS = ("keeper", "post", "crossbar", "wall")
 
 
 @dataclass(frozen=True)

@@ -14,7 +14,7 @@ import numpy as np
 from ..ensemble.rules import EnsembleRule, Events
 from ..ensemble.stats import wilson_interval
 from . import geometry as geo
-from .outcomes import NO_THEN, OUTCOMES, classify
+from .outcomes import NO_THEN, OUTCOMES, TOUCH_KINDS, classify, scored
 
 if TYPE_CHECKING:
     from ..ensemble.engine import Summary
@@ -38,8 +38,8 @@ class GoalRule(EnsembleRule):
         over = ev.passed | (ev.final[:, 1] < -(self.radius + geo.LINE_HALF_WIDTH))
         over_t = np.where(over, ev.crossing_t, np.inf)
         code, then, panel = classify(ev.crossing[:, 0], ev.crossing[:, 1], ev.crossing_t, over_t,
-                                     *(ev.touches.get(k, none) for k in ("keeper", "post", "crossbar", "wall")))  # fmt: skip
-        success = ((code == 1) | (then == 1)).astype(float)
+                                     *(ev.touches.get(k, none) for k in TOUCH_KINDS))  # fmt: skip
+        success = scored(code, then).astype(float)
         extra = np.column_stack([np.where(then == NO_THEN, np.nan, then), np.where(panel < 0, np.nan, panel)])
         return code, success, extra
 

@@ -22,6 +22,9 @@ SHORT, GOAL, SAVED, POST, CROSSBAR, WIDE, OVER, BLOCKED = range(len(OUTCOMES))
 NO_THEN = -1
 
 
+TOUCH_KINDS = ("keeper", "post", "crossbar", "wall")  # the touch times classify takes, in its order
+
+
 def classify(
     x: np.ndarray, z: np.ndarray, crossing_t: np.ndarray, over_t: np.ndarray,
     keeper_t: np.ndarray, post_t: np.ndarray, bar_t: np.ndarray, wall_t: np.ndarray,
