@@ -95,3 +95,14 @@ def choice(body: dict[str, Any], key: str, valid: Iterable[str], default: str | 
     if not isinstance(x, str) or x not in valid:
         raise ApiError(400, f"{key}: unknown {key} {json.dumps(x)[:40]}; valid: {', '.join(valid)}", key)
     return x
+
+
+def jsonable(x: Any) -> Any:
+    """JSON has no NaN or Infinity (none is expected in an answer): they become null; tuples lists."""
+    if isinstance(x, dict):
+        return {k: jsonable(v) for k, v in x.items()}
+    if isinstance(x, (tuple, list)):
+        return [jsonable(v) for v in x]
+    if isinstance(x, float):
+        return x if math.isfinite(x) else None
+    return x

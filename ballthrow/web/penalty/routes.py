@@ -29,8 +29,7 @@ from ...game import penalty, shootout
 from ...soccer import geometry as geo
 from ...units import MPS_TO_KMH
 from ..context import Context
-from ..http import ApiError, check_keys, choice, number, read_json, text
-from ..pitcher.routes import _finite
+from ..http import ApiError, check_keys, choice, jsonable, number, read_json, text
 from ..registry import APIS, PAGES, ApiGroup, Page
 from ..sessions import Sessions
 from . import scene
@@ -136,7 +135,7 @@ def routes(ctx: Context) -> list[BaseRoute]:
             out = {**result, "kick_number": record.number, "kick_points": record.points, **match.state()}
             if match.score_id is not None:
                 out["score_id"] = match.score_id
-        return JSONResponse(_finite(out))
+        return JSONResponse(jsonable(out))
 
     async def top(request: Request) -> JSONResponse:
         return JSONResponse(await asyncio.to_thread(scores.top))

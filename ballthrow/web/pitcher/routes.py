@@ -14,7 +14,6 @@ from __future__ import annotations
 
 import asyncio
 import functools
-import math
 import time
 from dataclasses import dataclass, field
 from typing import Any
@@ -29,7 +28,7 @@ from ...game.difficulty import DIFFICULTIES
 from ...pitch.schema import Zone
 from ...units import INCH, MPH, RADS_TO_RPM
 from ..context import Context
-from ..http import ApiError, check_keys, choice, number, read_json, text
+from ..http import ApiError, check_keys, choice, jsonable, number, read_json, text
 from ..registry import APIS, PAGES, ApiGroup, Page
 from ..sessions import Sessions
 
@@ -143,7 +142,7 @@ def routes(ctx: Context) -> list[BaseRoute]:
                    "pitch_number": record.number, **game.state()}  # fmt: skip
             if game.score_id is not None:
                 out["score_id"] = game.score_id
-        return JSONResponse(_finite(out))
+        return JSONResponse(jsonable(out))
 
     async def scores(request: Request) -> JSONResponse:
         return JSONResponse(await asyncio.to_thread(ctx.scores.top))
@@ -158,17 +157,6 @@ def routes(ctx: Context) -> list[BaseRoute]:
         Route("/api/scores", scores, methods=["GET"]),
         Route("/api/pitcher/config", get_config, methods=["GET"]),
     ]
-
-
-def _finite(x: Any) -> Any:
-    """JSON has no NaN: a non-finite float (none is expected) becomes null."""
-    if isinstance(x, float):
-        return x if math.isfinite(x) else None
-    if isinstance(x, dict):
-        return {k: _finite(v) for k, v in x.items()}
-    if isinstance(x, list):
-        return [_finite(v) for v in x]
-    return x
 
 
 PAGES.add("pitcher", Page(path="/", html="pitcher/index.html", title="The pitcher game"))

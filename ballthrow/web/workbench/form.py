@@ -23,7 +23,7 @@ from typing import Any
 from ...errors import UnknownNameError
 from ...pitch.schema import SECTIONS, TOP_LEVEL, choices_of
 from ...scene.registry import ARENAS
-from ..http import ApiError
+from ..http import ApiError, jsonable
 
 MAX_TEXT = 200  # characters in one field
 TOP_KINDS = {"scene": "scene", "name": "text", "description": "text"}
@@ -126,7 +126,7 @@ def describe() -> list[dict[str, Any]]:
             if e.key in FIELDS:
                 f = FIELDS[e.key]
                 meta = f.metadata
-                item.update(unit=meta.get("unit", ""), doc=meta["doc"], default=_jsonable(f.default))
+                item.update(unit=meta.get("unit", ""), doc=meta["doc"], default=jsonable(f.default))
                 if "unit_by" in meta:
                     item["unit_by"] = [[sel, units] for sel, units in meta["unit_by"]]
                 if "choices" in meta:
@@ -142,14 +142,6 @@ def describe() -> list[dict[str, Any]]:
             fields.append(item)
         out.append({"id": g.id, "title": g.title, "note": g.note, "open": g.open, "fields": fields})
     return out
-
-
-def _jsonable(x: Any) -> Any:
-    if isinstance(x, tuple):
-        return list(x)
-    if isinstance(x, float) and not math.isfinite(x):
-        return None
-    return x
 
 
 # ---------------------------------------------------------------------------------------------

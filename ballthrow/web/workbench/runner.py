@@ -24,6 +24,7 @@ from ...pitch.schema import SECTIONS, from_dict
 from ...scene.registry import ARENAS
 from ...throw import Throw, throw
 from ...viz.plots import has_zone
+from ..http import jsonable
 from . import form
 from .shapes import field_shapes
 
@@ -42,17 +43,6 @@ def failure(e: BallthrowError) -> dict[str, Any]:
     return {"error": msg, "field": getattr(e, "field", None) or form.error_field(msg)}
 
 
-def _jsonable(x: Any) -> Any:
-    """JSON has no NaN or Infinity (none is expected): they become null."""
-    if isinstance(x, dict):
-        return {k: _jsonable(v) for k, v in x.items()}
-    if isinstance(x, (tuple, list)):
-        return [_jsonable(v) for v in x]
-    if isinstance(x, float):
-        return x if math.isfinite(x) else None
-    return x
-
-
 def si_values(p: Pitch) -> dict[str, Any]:
     """Every field's value as the run uses it (SI; spin and velocity solved where given indirectly)."""
     out: dict[str, Any] = {"scene": p.scene, "name": p.name, "description": p.description}
@@ -60,7 +50,7 @@ def si_values(p: Pitch) -> dict[str, Any]:
         section = getattr(p, s)
         for f in dataclasses.fields(section):
             v = getattr(section, f.name)
-            out[f"{s}.{f.name}"] = _jsonable(v if not isinstance(v, tuple) or not v or not isinstance(v[0], str) else list(v))
+            out[f"{s}.{f.name}"] = jsonable(v if not isinstance(v, tuple) or not v or not isinstance(v[0], str) else list(v))
     out["derived"] = {
         "steps": p.sim.steps, "inertia": p.ball.moment_of_inertia, "speed": float(np.linalg.norm(p.release.velocity)),
         "spin_rate": float(np.linalg.norm(p.release.spin)),
@@ -130,7 +120,7 @@ def run(raw: dict[str, Any], members: int = 0) -> dict[str, Any]:
     out: dict[str, Any] = {
         "name": pitch.name, "scene": pitch.scene, "model": pitch.model.name, "description": pitch.description,
         "columns": columns(traj), "quaternion": traj.quaternion.ravel().tolist(),
-        "events": [e.as_dict() for e in traj.events], "summary": _jsonable(thrown.summary()), "text": report.text(thrown),
+        "events": [e.as_dict() for e in traj.events], "summary": jsonable(thrown.summary()), "text": report.text(thrown),
         "verdicts": verdicts(thrown), "si": si_values(pitch), "shapes": field_shapes(pitch),
         "has_zone": has_zone(pitch), "ground": ARENAS.get(pitch.scene).ground, "ball_radius": pitch.ball.radius,
         "slowmo": ARENAS.get(pitch.scene).slowmo, "ball_scale": ARENAS.get(pitch.scene).ball_scale,
