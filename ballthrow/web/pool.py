@@ -21,16 +21,11 @@ MAX_PENDING_PER_WORKER = 32  # a pitch takes ~10 ms of a worker: 32 queued is ~0
 
 
 def _warm_up() -> None:
+    """Each API group's physics, compiled in this worker before its first request."""
     os.environ.setdefault("MUJOCO_GL", "egl")
-    import numpy as np
-
-    from ..game.pitching import Choice, play
-    from ..units import INCH, MPH
-
-    play(Choice("four-seam", 90 * MPH, 230.0, 210.0, 0.0, 30 * INCH), "normal", np.random.SeedSequence(0))
     from .registry import APIS
 
-    for name in APIS.names():  # the other API groups' physics (the shoot-out's kick)
+    for name in APIS.names():
         warm = APIS.get(name).warm_up
         if warm is not None:
             warm()

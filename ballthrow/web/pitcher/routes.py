@@ -160,4 +160,11 @@ def routes(ctx: Context) -> list[BaseRoute]:
 
 
 PAGES.add("pitcher", Page(path="/", html="pitcher/index.html", title="The pitcher game"))
-APIS.add("pitcher", ApiGroup(routes=routes, description="the pitcher game: games, pitches, high scores"))
+def warm_up() -> None:
+    """A first pitch in a physics worker: the baseball law, the field and the aim solver, compiled."""
+    pitching.play(pitching.Choice("four-seam", 90 * MPH, 230.0, 210.0, 0.0, 30 * INCH), "normal",
+                  np.random.SeedSequence(0))  # fmt: skip
+
+
+APIS.add("pitcher", ApiGroup(routes=routes, description="the pitcher game: games, pitches, high scores",
+                             warm_up=warm_up))  # fmt: skip
