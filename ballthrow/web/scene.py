@@ -12,6 +12,7 @@ pitcher's limbs) relative to their body, whose poses the page sets."""
 
 from __future__ import annotations
 
+import asyncio
 import base64
 import functools
 import io
@@ -170,7 +171,8 @@ def routes(ctx: Context) -> list[BaseRoute]:
             if j not in JUDGES:
                 raise ApiError(400, f"judges: unknown judge {j!r}; valid: {', '.join(JUDGES.names())}", "judges")
         try:
-            return JSONResponse(arena_scene(arena, judges))
+            # a first request compiles the scene: off the event loop, which serves everyone's pitches
+            return JSONResponse(await asyncio.to_thread(arena_scene, arena, judges))
         except BallthrowError as e:
             raise ApiError(400, str(e), "arena") from None
 
@@ -178,7 +180,7 @@ def routes(ctx: Context) -> list[BaseRoute]:
         name = request.path_params["name"]
         if name not in PROPS:
             raise ApiError(404, f"unknown prop {name!r}; valid: {', '.join(PROPS.names())}", "name")
-        return JSONResponse(prop_scene(name))
+        return JSONResponse(await asyncio.to_thread(prop_scene, name))
 
     return [
         Route("/api/scene/{arena}", scene, methods=["GET"]),

@@ -68,7 +68,7 @@ class ScoreTable:
                              tuple(row.values()))  # fmt: skip
             return int(cur.lastrowid)
 
-    def _rows(self, n: int) -> list[dict[str, Any]]:
+    def top(self, n: int = TOP) -> list[dict[str, Any]]:
         """The top n rows, ranked from 1."""
         with self._connect() as db:
             rows = db.execute(f"SELECT {', '.join(self.KEYS)} FROM {self.TABLE} ORDER BY {self.ORDER}, id ASC LIMIT ?",
@@ -85,6 +85,3 @@ class HighScores(ScoreTable):
     def add(self, name: str, score: int, difficulty: str, panels: int, strikes: int, pitches: int) -> int:
         return self._insert(name=name, score=int(score), difficulty=difficulty, panels=int(panels),
                             strikes=int(strikes), pitches=int(pitches))  # fmt: skip
-
-    def top(self, n: int = TOP) -> list[dict[str, Any]]:
-        return self._rows(n)

@@ -7,7 +7,7 @@ from __future__ import annotations
 import json
 from typing import Any
 
-from ..scores import ScoreTable
+from ..scores import TOP, ScoreTable
 
 SCHEMA = """
 CREATE TABLE IF NOT EXISTS penalty_scores (
@@ -22,7 +22,6 @@ CREATE TABLE IF NOT EXISTS penalty_scores (
 );
 CREATE INDEX IF NOT EXISTS penalty_scores_rank ON penalty_scores (points DESC, goals DESC, created ASC);
 """
-TOP = 10
 KEYS = ("id", "name", "goals", "points", "difficulty", "kicks", "tally", "created")
 
 
@@ -34,4 +33,4 @@ class PenaltyScores(ScoreTable):
                             tally=json.dumps(tally))  # fmt: skip
 
     def top(self, n: int = TOP) -> list[dict[str, Any]]:
-        return [{**row, "tally": json.loads(row["tally"])} for row in self._rows(n)]
+        return [{**row, "tally": json.loads(row["tally"])} for row in super().top(n)]
