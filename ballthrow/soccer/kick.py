@@ -25,6 +25,7 @@ import mujoco
 import numpy as np
 
 from ..errors import InputError
+from ..judges import judges_for
 from ..physics.aim import aimed
 from ..physics.path import hermite
 from ..pitch import Pitch, load_pitch
@@ -133,7 +134,8 @@ def kick(
         w = spin if spin is not None else kick_spin(target, p.release.position, topspin or 0.0, sidespin or 0.0)
         p = p.replace(release=dataclasses.replace(p.release, spin=tuple(float(x) for x in w)))
     p = aimed(p, target, speed if speed is not None else p.release.speed)
-    thrown = throw(p, seed, stop_at_events=False)
+    scene = compile_scene(p, judges_for(p))  # once: the flight's, and the keeper's kinematics after
+    thrown = throw(p, seed, stop_at_events=False, scene=scene)
     shot = thrown.verdicts["goal"]
     traj = thrown.trajectory
     times = np.arange(0.0, float(traj.t[-1]) + 1e-12, 1.0 / rate)
@@ -141,7 +143,7 @@ def kick(
     return Kick(
         outcome=shot.outcome, then=shot.then, panel=shot.panel, scored=shot.scored, reason=shot.reason,
         crossing=shot.crossing.as_dict() if shot.crossing else None, t=times, position=pos, velocity=vel, spin=w,
-        quaternion=quat, keeper=_keeper(p, traj, times), events=[e.as_dict() for e in traj.events], rate=rate, pitch=p,
+        quaternion=quat, keeper=_keeper(scene.model, traj, times), events=[e.as_dict() for e in traj.events], rate=rate, pitch=p,
     )  # fmt: skip
 
 
@@ -151,7 +153,7 @@ def _samples(traj, times: np.ndarray) -> tuple[np.ndarray, ...]:  # noqa: ANN001
     h = traj.t[k + 1] - traj.t[k]
     s = np.clip((times - traj.t[k]) / np.where(h > 0, h, 1.0), 0.0, 1.0)
     p0, p1, v0, v1 = traj.position[k], traj.position[k + 1], traj.velocity[k], traj.velocity[k + 1]
-    pos = np.array([hermite(a, b, c, d, float(hh), np.array([ss]))[0] for a, b, c, d, hh, ss in zip(p0, v0, p1, v1, h, s, strict=True)])
+    pos = hermite(p0, v0, p1, v1, h[:, None, None], s[:, None])[:, 0]
     vel = v0 + s[:, None] * (v1 - v0)
     w = traj.spin[k] + s[:, None] * (traj.spin[k + 1] - traj.spin[k])
     quat = np.empty((len(times), 4))
@@ -167,14 +169,13 @@ def _samples(traj, times: np.ndarray) -> tuple[np.ndarray, ...]:  # noqa: ANN001
     return pos, vel, w, quat
 
 
-def _keeper(p: Pitch, traj, times: np.ndarray) -> dict[str, Any] | None:  # noqa: ANN001
+def _keeper(model: mujoco.MjModel, traj, times: np.ndarray) -> dict[str, Any] | None:  # noqa: ANN001
+    """The keeper's joints and bodies at ``times``, posed by the kick's own compiled model."""
     track = actor_track(traj, "keeper")
     if track is None:
         return None
     actor = ACTORS.get("keeper")
     qpos = np.column_stack([np.interp(times, traj.t, track.qpos[:, j]) for j in range(track.qpos.shape[1])])
-    scene = compile_scene(p, instruments=False)
-    model = scene.model
     data = mujoco.MjData(model)
     adr = [int(model.jnt_qposadr[model.joint(actor.prefix + j).id]) for j in track.joints]
     bodies = [b for b in range(model.nbody) if model.body(b).name.startswith(actor.prefix)]
