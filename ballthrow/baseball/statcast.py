@@ -111,16 +111,20 @@ def _float(row: dict[str, str], key: str) -> float:
     return v
 
 
+def fit_time(vy0: float, ay: float, y: float) -> float:
+    """When the 9-parameter fit (y = 50 ft at t = 0) is at y ft: y(t) = 50 + vy0 t + ay t^2 / 2,
+    the root on the ball's way in (t < 0 before y = 50 ft). ValueError where it never gets there."""
+    disc = vy0 * vy0 - 2 * ay * (FIT_Y0 - y)
+    if disc < 0:
+        raise ValueError("vy0")
+    return (-vy0 - math.sqrt(disc)) / ay if ay else (y - FIT_Y0) / vy0
+
+
 def release_state(row: dict[str, Any]) -> tuple[tuple[float, float, float], tuple[float, float, float]]:
     """Release position (the row's release point) and the fit's velocity there, in metres."""
     vx0, vy0, vz0 = (_float(row, k) for k in ("vx0", "vy0", "vz0"))
     ax, ay, az = (_float(row, k) for k in ("ax", "ay", "az"))
-    y_r = _float(row, "release_pos_y")
-    # y(t) = 50 + vy0 t + ay t^2 / 2 = y_r, the root with t < 0 (release is before y = 50 ft)
-    disc = vy0 * vy0 - 2 * ay * (FIT_Y0 - y_r)
-    if disc < 0:
-        raise ValueError("vy0")
-    t = (-vy0 - math.sqrt(disc)) / ay if ay else (y_r - FIT_Y0) / vy0
+    t = fit_time(vy0, ay, _float(row, "release_pos_y"))
     pos = tuple(_float(row, k) * FT for k in ("release_pos_x", "release_pos_y", "release_pos_z"))
     vel = ((vx0 + ax * t) * FT, (vy0 + ay * t) * FT, (vz0 + az * t) * FT)
     return pos, vel  # type: ignore[return-value]

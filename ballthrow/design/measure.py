@@ -24,7 +24,7 @@ import numpy as np
 
 from ..baseball import air
 from ..baseball.spin import normalise_axis, spin_components
-from ..baseball.statcast import FIT_Y0, REQUIRED, _float, read_rows, release_state
+from ..baseball.statcast import REQUIRED, _float, fit_time, read_rows, release_state
 from ..errors import InputError
 from ..pitch.schema import Ball
 from ..units import FT, MPH, RADS_TO_RPM
@@ -69,15 +69,8 @@ def nathan(row: dict[str, Any]) -> tuple[np.ndarray, float, float]:
     """One fit read by Nathan's method: (unit transverse spin direction, omega_T in rad/s, C_D)."""
     v50 = np.array([_float(row, k) for k in ("vx0", "vy0", "vz0")])
     a = np.array([_float(row, k) for k in ("ax", "ay", "az")])
-    vy0, ay = v50[1], a[1]
-
-    def t_at(y: float) -> float:
-        disc = vy0 * vy0 - 2 * ay * (FIT_Y0 - y)
-        if disc < 0:
-            raise ValueError("vy0")
-        return (-vy0 - math.sqrt(disc)) / ay if ay else (y - FIT_Y0) / vy0
-
-    t_mid = 0.5 * (t_at(_float(row, "release_pos_y")) + t_at(PLATE_Y_FT))
+    vy0, ay = float(v50[1]), float(a[1])
+    t_mid = 0.5 * (fit_time(vy0, ay, _float(row, "release_pos_y")) + fit_time(vy0, ay, PLATE_Y_FT))
     v = (v50 + a * t_mid) * FT
     speed = float(np.linalg.norm(v))
     v_hat = v / speed
@@ -96,8 +89,7 @@ def fit_plate_speed(row: dict[str, Any]) -> float:
     """The 9-parameter fit's speed where it crosses the front of the plate (m/s)."""
     v50 = np.array([_float(row, k) for k in ("vx0", "vy0", "vz0")])
     a = np.array([_float(row, k) for k in ("ax", "ay", "az")])
-    disc = v50[1] ** 2 - 2 * a[1] * (FIT_Y0 - PLATE_Y_FT)
-    t = (-v50[1] - math.sqrt(disc)) / a[1]
+    t = fit_time(float(v50[1]), float(a[1]), PLATE_Y_FT)
     return float(np.linalg.norm(v50 + a * t)) * FT
 
 
