@@ -15,7 +15,6 @@ a shoot-out's kicks are one at a time (a lock per shoot-out), and shoot-outs sha
 from __future__ import annotations
 
 import asyncio
-import time
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -54,7 +53,6 @@ class Match:
     seed: int  # the root of every random draw of this shoot-out (scatter, the keeper's guess, the knuckle)
     round: shootout.ShootOut = field(default_factory=shootout.ShootOut)
     lock: asyncio.Lock = field(default_factory=asyncio.Lock)
-    created: float = field(default_factory=time.time)
     score_id: int | None = None
 
     def state(self) -> dict[str, Any]:

@@ -14,7 +14,6 @@ from __future__ import annotations
 
 import asyncio
 import functools
-import time
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -50,7 +49,6 @@ class Game:
     seed: int  # the root of every random draw of this game (scatter and gusts per pitch)
     round: rules.Round = field(default_factory=rules.Round)
     lock: asyncio.Lock = field(default_factory=asyncio.Lock)
-    created: float = field(default_factory=time.time)
     score_id: int | None = None
 
     def state(self) -> dict[str, Any]:

@@ -18,7 +18,7 @@ const state = {
   trail: localStorage.getItem("ballthrow.trail") !== "0",
   aim: { x: 0, z: 1.22 }, speed: 95, topspin: 0, sidespin: 0, kicks: [],
 };
-const api = window.ballthrow = { state, responses: [], errors: [], frames: [], flights: [], ready: false };
+const api = window.ballthrow = { state, responses: [], errors: [], flights: [], ready: false };
 
 let toggleTrail = () => {}, toggleMute = () => {}; // the toolbar's, once wireGame has run
 const showError = errorBanner(api, 6000);
@@ -154,8 +154,6 @@ function frame(raw) {
   if (aimMarker) { aimMarker.position.set(state.aim.x, 0.02, state.aim.z); aimMarker.visible = !play || play.phase === "runup"; }
   for (const m of Object.values(mouth)) if (m.material.opacity > 0 && !(play && play.lit === m)) m.material.opacity = Math.max(0, m.material.opacity - 0.02);
   renderer.render(scene, camera);
-  api.frames.push(raw);
-  if (api.frames.length > 600) api.frames.splice(0, api.frames.length - 600);
 }
 
 function step(now) {

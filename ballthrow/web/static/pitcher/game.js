@@ -15,9 +15,9 @@ const IN = 0.0254;
 const state = {
   config: null, game: null, busy: false, finished: false, camera: "broadcast",
   trail: localStorage.getItem("ballthrow.trail") !== "0",
-  aim: { x: 0, z: 30 }, preset: "four-seam", custom: false, unit: "mph",
+  aim: { x: 0, z: 30 }, preset: "four-seam", unit: "mph",
 };
-const api = window.ballthrow = { state, responses: [], errors: [], frames: [], flights: [], ready: false };
+const api = window.ballthrow = { state, responses: [], errors: [], flights: [], ready: false };
 
 let toggleTrail = () => {}, toggleMute = () => {}; // the toolbar's, once wireGame has run
 const showError = errorBanner(api, 5000);
@@ -193,8 +193,6 @@ function frame(now) {
   if (aimMarker) aimMarker.position.set(state.aim.x * IN, PLATE_FRONT_Y - 0.025, state.aim.z * IN);
   if (aimMarker) aimMarker.visible = !play || play.phase === "windup";
   renderer.render(scene, camera);
-  api.frames.push(now);
-  if (api.frames.length > 600) api.frames.splice(0, api.frames.length - 600);
 }
 
 function step(now) {

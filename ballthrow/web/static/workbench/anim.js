@@ -52,7 +52,6 @@ export class View3D {
     this.cameraName = FIT;
     this.orbit = { target: new THREE.Vector3(), dist: 30, az: 0, el: 0.4 };
     this.dirty = true;
-    this.frames = 0;
     new ResizeObserver(() => this.resize()).observe(canvas);
     this.listen();
     this.last = performance.now();
@@ -234,6 +233,5 @@ export class View3D {
     if (!this.dirty || !this.current) return;
     this.dirty = false;
     this.renderer.render(this.current.scene, this.camera);
-    this.frames++;
   }
 }
