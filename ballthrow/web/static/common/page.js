@@ -6,11 +6,16 @@ import { isMuted, setMuted } from "/static/common/audio.js";
 
 export const $ = (id) => document.getElementById(id);
 
-export async function request(method, url, body) {
-  const res = await fetch(url, { method, headers: body ? { "Content-Type": "application/json" } : {}, body: body ? JSON.stringify(body) : undefined });
-  const data = await res.json();
-  if (!res.ok) { const err = new Error(data.error || res.statusText); err.status = res.status; throw err; }
-  return data;
+export async function request(method, url, body, raw = false) { // raw: the Response (a download)
+  const res = await fetch(url, { method, headers: body !== undefined ? { "Content-Type": "application/json" } : {}, body: body !== undefined ? JSON.stringify(body) : undefined });
+  if (!res.ok) { // the API's {"error", "field"}, or the status where a body is not JSON
+    let data = {};
+    try { data = await res.json(); } catch { data = { error: res.statusText }; }
+    const err = new Error(data.error || res.statusText);
+    err.field = data.field; err.status = res.status;
+    throw err;
+  }
+  return raw ? res : res.json();
 }
 
 export function errorBanner(api, ms) { // -> showError(msg): the #error banner for ms milliseconds

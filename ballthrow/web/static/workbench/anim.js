@@ -4,6 +4,7 @@
 // trail; earlier runs and the fan as faint lines. Play, pause, scrub, speed; orbit with the
 // mouse (drag turns, shift-drag pans, the wheel zooms) or pick one of the scene's cameras.
 import { THREE, buildModel, addSky, addLights, applyCamera } from "/static/common/field3d.js";
+import { request } from "/static/common/page.js";
 
 const FIT = "fit";
 const FIT_DIRECTION = new THREE.Vector3(1, -0.35, 0.45).normalize(); // as the videos' auto camera
@@ -70,9 +71,7 @@ export class View3D {
   async arena(name) {
     if (!this.arenas[name]) {
       this.arenas[name] = (async () => {
-        const res = await fetch(`/api/scene/${encodeURIComponent(name)}`);
-        const desc = await res.json();
-        if (!res.ok) throw new Error(desc.error || res.statusText);
+        const desc = await request("GET", `/api/scene/${encodeURIComponent(name)}`);
         const scene = new THREE.Scene();
         const model = buildModel(desc);
         scene.add(model.root);

@@ -8,6 +8,7 @@ import { View3D } from "./anim.js";
 import { encode, decode } from "./state.js";
 import { saveBlob } from "./plot.js";
 import { numbers } from "./numbers.js";
+import { request } from "/static/common/page.js";
 
 const $ = (id) => document.getElementById(id);
 const PALETTE = ["#1f77b4", "#ff7f0e", "#9467bd", "#8c564b", "#e377c2", "#17becf", "#bcbd22", "#7f7f7f", "#2ca02c", "#d62728"];
@@ -16,18 +17,6 @@ const LOW = new URLSearchParams(location.search).get("quality") === "low";
 
 const state = { config: null, preset: "", runs: [], current: null, settings: null, busy: false, pending: false, n: 0, si: null };
 const wb = window.workbench = { ready: false, state, errors: [], runs: () => state.runs, current: () => state.current };
-
-async function request(url, body, raw = false) {
-  const res = await fetch(url, body === undefined ? {} : { method: "POST", headers: { "Content-Type": "application/json" }, body: JSON.stringify(body) });
-  if (!res.ok) {
-    let data = {};
-    try { data = await res.json(); } catch { data = { error: res.statusText }; }
-    const e = new Error(data.error || res.statusText);
-    e.field = data.field; e.status = res.status;
-    throw e;
-  }
-  return raw ? res : res.json();
-}
 
 function status(text, kind = "") {
   const s = $("status");
@@ -96,7 +85,7 @@ async function run() {
   status(n ? `running ${n + 1} simulations …` : "running …", "busy");
   const started = performance.now();
   try {
-    const result = await request("/api/workbench/run", { pitch: texts, ensemble: n });
+    const result = await request("POST", "/api/workbench/run", { pitch: texts, ensemble: n });
     form.clearErrors();
     $("ens-n").classList.remove("invalid");
     banner("");
@@ -162,7 +151,7 @@ function changed() { // the URL follows the runs (and the link button), not ever
   checkTimer = setTimeout(async () => {
     const seq = ++checkSeq;
     try {
-      const out = await request("/api/workbench/check", { pitch: form.texts() });
+      const out = await request("POST", "/api/workbench/check", { pitch: form.texts() });
       if (seq !== checkSeq) return;
       state.si = out.si;
       form.showSI(out.si, out.si["model.name"]);
@@ -187,7 +176,7 @@ function filename(res, fallback) {
 
 async function download(kind) {
   try {
-    const res = await request(`/api/workbench/${kind}`, { pitch: form.texts() }, true);
+    const res = await request("POST", `/api/workbench/${kind}`, { pitch: form.texts() }, true);
     saveBlob(await res.blob(), filename(res, `pitch.${kind}`));
     form.clearErrors();
     status(`downloaded ${filename(res, kind)}`, "ok");
@@ -198,7 +187,7 @@ async function download(kind) {
 
 async function openToml(file) {
   try {
-    const { texts } = await request("/api/workbench/import", { toml: await file.text() });
+    const { texts } = await request("POST", "/api/workbench/import", { toml: await file.text() });
     state.preset = "";
     $("preset").value = "";
     form.setTexts(texts);
@@ -238,7 +227,7 @@ function onTime(t, p) {
 let form, figures, view;
 
 async function start() {
-  const config = await request("/api/workbench/config");
+  const config = await request("GET", "/api/workbench/config");
   state.config = config;
   const kinds = {};
   for (const g of config.groups) for (const f of g.fields) kinds[f.key] = f.kind;
