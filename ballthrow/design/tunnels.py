@@ -81,8 +81,7 @@ def _apart(p: PlateCrossing | None, q: PlateCrossing | None) -> float | None:
 
 
 def tunnel(a: str, ta: Trajectory, b: str, tb: Trajectory) -> Tunnel:
-    ca, cb = _crossing(ta, TUNNEL_Y), _crossing(tb, TUNNEL_Y)
-    pa, pb = _crossing(ta, PLATE_FRONT_Y), _crossing(tb, PLATE_FRONT_Y)
+    (ca, pa), (cb, pb) = tunnel_crossings(ta), tunnel_crossings(tb)
     return Tunnel(
         a, b,
         release=math.dist(ta.position[0], tb.position[0]),

@@ -45,6 +45,15 @@ def batted_ball_type(launch_angle: float) -> str:
     return "popup"
 
 
+def spin_axes(launch_angle: float, spray_angle: float) -> tuple[np.ndarray, np.ndarray]:
+    """The unit axes of Nathan's backspin (horizontal, across the flight) and sidespin (up and
+    across; + curves the ball toward left field) for a flight at these angles (degrees)."""
+    th, ph = math.radians(launch_angle), math.radians(spray_angle)
+    back = np.array([math.cos(ph), -math.sin(ph), 0.0])
+    side = np.array([-math.sin(th) * math.sin(ph), -math.sin(th) * math.cos(ph), math.cos(th)])
+    return back, side
+
+
 @dataclass(frozen=True)
 class BattedBall:
     """SI inside; :meth:`as_dict` gives Statcast's units."""
@@ -74,9 +83,7 @@ class BattedBall:
         """(backspin, sidespin) in rad/s, as Nathan's calculator splits them: backspin about the
         horizontal axis across the flight, sidespin about the axis up and across (+ curves the
         ball toward left field)."""
-        phi, theta = math.radians(self.spray_angle), math.radians(self.launch_angle)
-        back = np.array([math.cos(phi), -math.sin(phi), 0.0])
-        side = np.array([-math.sin(theta) * math.sin(phi), -math.sin(theta) * math.cos(phi), math.cos(theta)])
+        back, side = spin_axes(self.launch_angle, self.spray_angle)
         w = np.asarray(self.spin)
         return float(w @ back), float(w @ side)
 

@@ -18,7 +18,7 @@ from ..physics.simulate import simulate
 from ..physics.trajectory import Trajectory
 from ..pitch import Pitch
 from ..units import FT
-from .batting import LANDING_KINDS, BattedBall, batted_ball
+from .batting import LANDING_KINDS, BattedBall, batted_ball, spin_axes
 
 LAUNCH_POINT = (0.0, 2 * FT, 3 * FT)
 FLIGHT_DURATION = 15.0  # s: longer than any batted ball's hang time
@@ -28,8 +28,7 @@ def launch(speed: float, launch_angle: float, spray_angle: float, backspin: floa
     """Velocity and world spin (SI; angles in degrees) of a ball launched so."""
     th, ph = math.radians(launch_angle), math.radians(spray_angle)
     v = speed * np.array([math.cos(th) * math.sin(ph), math.cos(th) * math.cos(ph), math.sin(th)])
-    back = np.array([math.cos(ph), -math.sin(ph), 0.0])
-    side = np.array([-math.sin(th) * math.sin(ph), -math.sin(th) * math.cos(ph), math.cos(th)])
+    back, side = spin_axes(launch_angle, spray_angle)
     return v, backspin * back + sidespin * side
 
 

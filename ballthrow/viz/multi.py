@@ -37,6 +37,7 @@ from .render import (
     frame_times,
     output_paths,
     render_model,
+    verdict_known,
     write_cameras,
 )
 
@@ -137,11 +138,7 @@ class OverlayMaker(FrameMaker):
             k, _, _ = _state_at(th.trajectory, t)
             text = f"{self.labels[name]}  {np.linalg.norm(th.trajectory.velocity[k]) * MPS_TO_MPH:5.1f} mph"
             for v in th.verdicts.values():
-                plate = getattr(v, "plate", None)
-                known_at = getattr(v, "known_at", None)  # a verdict may say when it is known (a goal's)
-                if known_at is None and plate is not None:
-                    known_at = plate.t
-                if v.outcome and ((known_at is not None and t >= known_at) or t >= th.trajectory.t[-1]):
+                if v.outcome and verdict_known(v, th.trajectory, t):
                     text += f"  {v.outcome.upper()}"
             entries.append((text, tuple(int(255 * c) for c in PALETTE[i])))
         notes = []

@@ -11,7 +11,7 @@ import threading
 from collections.abc import Callable, Iterator
 from dataclasses import dataclass
 from pathlib import Path
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 import mujoco
 import numpy as np
@@ -154,6 +154,16 @@ def frame_times(traj: Trajectory, options: RenderOptions) -> np.ndarray:
     return np.concatenate([times, np.full(int(round(options.hold * options.fps)), end)])
 
 
+def verdict_known(v: Any, traj: Trajectory, t: float) -> bool:
+    """Whether a verdict may be shown at time t of its video: from its ``known_at`` (the goal
+    judge's), else from the plate crossing (the umpire's), and at the latest at the path's end."""
+    known_at = getattr(v, "known_at", None)
+    if known_at is None:
+        plate = getattr(v, "plate", None)
+        known_at = plate.t if plate is not None else float(traj.t[-1])
+    return t >= min(known_at, float(traj.t[-1]))
+
+
 class FrameMaker:
     """Renders frames of one trajectory from one camera."""
 
@@ -218,10 +228,7 @@ class FrameMaker:
         calls, where, text = [], None, None
         for v in self.verdicts.values():
             plate = getattr(v, "plate", None)
-            known_at = getattr(v, "known_at", None)  # a verdict may say when it is known
-            if known_at is None:
-                known_at = plate.t if plate is not None else float(tr.t[-1])
-            known = t >= min(known_at, float(tr.t[-1]))
+            known = verdict_known(v, tr, t)
             if v.outcome and known:
                 calls.append(v.outcome.replace("_", " "))
             if plate is not None and t >= plate.t:
