@@ -126,24 +126,68 @@ export function applyCamera(camera, cam) {
   camera.updateProjectionMatrix();
 }
 
+// A body's pose between samples i and i + 1 of a flat [x y z qw qx qy qz] per sample array, at
+// fraction s: the position interpolated linearly, the orientation slerped.
+const _q0 = new THREE.Quaternion(), _q1 = new THREE.Quaternion();
+export function setPose(group, a, i, s) {
+  const p = 7 * i, n = Math.min(p + 7, a.length - 7);
+  group.position.set(a[p] + (a[n] - a[p]) * s, a[p + 1] + (a[n + 1] - a[p + 1]) * s, a[p + 2] + (a[n + 2] - a[p + 2]) * s);
+  _q0.set(a[p + 4], a[p + 5], a[p + 6], a[p + 3]);
+  _q1.set(a[n + 4], a[n + 5], a[n + 6], a[n + 3]);
+  group.quaternion.slerpQuaternions(_q0, _q1, s);
+}
+
 // A prop's animation: every body's pose per frame; pose(t) sets the body groups.
 export function animator(desc, bodies) {
   const a = desc.animation;
-  const q0 = new THREE.Quaternion(), q1 = new THREE.Quaternion();
   return {
     duration: a.duration, releaseT: a.release_t, hand: a.hand, releaseHand: a.release_hand,
     pose(t) {
       const f = Math.max(0, Math.min(a.frames - 1, t * a.fps));
       const i = Math.min(Math.floor(f), a.frames - 2), s = f - i;
-      for (const [name, g] of Object.entries(bodies)) {
-        const d = a.bodies[name];
-        if (!d) continue;
-        const p = i * 7, n = p + 7;
-        g.position.set(d[p] + (d[n] - d[p]) * s, d[p + 1] + (d[n + 1] - d[p + 1]) * s, d[p + 2] + (d[n + 2] - d[p + 2]) * s);
-        q0.set(d[p + 4], d[p + 5], d[p + 6], d[p + 3]);
-        q1.set(d[n + 4], d[n + 5], d[n + 6], d[n + 3]);
-        g.quaternion.slerpQuaternions(q0, q1, s);
-      }
+      for (const [name, g] of Object.entries(bodies)) if (a.bodies[name]) setPose(g, a.bodies[name], i, s);
+    },
+  };
+}
+
+// A served flight {t, x, y, z, q (w x y z per sample)} played on the page's clock.
+// sampleIndex: the sample i and fraction s at time t, walking on from cursor.i (a flight plays forward).
+export function sampleIndex(ts, t, cursor) {
+  let i = cursor.i || 0;
+  while (i < ts.length - 2 && ts[i + 1] <= t) i++;
+  cursor.i = i;
+  return [i, Math.max(0, Math.min(1, (t - ts[i]) / Math.max(1e-9, ts[i + 1] - ts[i])))];
+}
+
+// placeBall: the ball between samples i and i + 1, its seams turned as the server turned them.
+export function placeBall(ball, tr, i, s) {
+  ball.position.set(tr.x[i] + (tr.x[i + 1] - tr.x[i]) * s, tr.y[i] + (tr.y[i + 1] - tr.y[i]) * s, tr.z[i] + (tr.z[i + 1] - tr.z[i]) * s);
+  const q = tr.q, k = 4 * i;
+  _q0.set(q[k + 1], q[k + 2], q[k + 3], q[k]);
+  _q1.set(q[k + 5], q[k + 6], q[k + 7], q[k + 4]);
+  ball.quaternion.slerpQuaternions(_q0, _q1, s);
+}
+
+// The flight's trail: the samples so far and the ball's point now. show() writes only the samples
+// it has not written yet (and the moving head), clear() hides it for the next flight.
+export function flightTrail(scene, capacity, color, opacity) {
+  const geometry = new THREE.BufferGeometry();
+  geometry.setAttribute("position", new THREE.BufferAttribute(new Float32Array(3 * capacity), 3));
+  geometry.setDrawRange(0, 0);
+  const line = new THREE.Line(geometry, new THREE.LineBasicMaterial({ color, transparent: true, opacity }));
+  line.frustumCulled = false;
+  scene.add(line);
+  let written = 0; // samples 0 .. written - 1 hold the flight's own points
+  return {
+    clear() { geometry.setDrawRange(0, 0); written = 0; },
+    show(tr, i, head) {
+      const pos = geometry.attributes.position, n = Math.min(i + 1, capacity - 1);
+      if (n < written) written = 0; // a new flight
+      for (let j = written; j < n; j++) pos.setXYZ(j, tr.x[j], tr.y[j], tr.z[j]);
+      written = n;
+      pos.setXYZ(n, head.x, head.y, head.z);
+      pos.needsUpdate = true;
+      geometry.setDrawRange(0, n + 1);
     },
   };
 }

@@ -3,7 +3,7 @@
 // (/api/props/kicker), plays the run-up, then the ball and the keeper's dive along the motion
 // the server returned, on one clock, in real time. It never rules a kick: the outcome, tally and
 // score shown are the server's (window.ballthrow.responses keeps them, for tests and benchmarks).
-import { THREE, buildModel, addSky, addLights, applyCamera, animator } from "/static/common/field3d.js";
+import { THREE, buildModel, addSky, addLights, applyCamera, animator, setPose, sampleIndex, placeBall, flightTrail } from "/static/common/field3d.js";
 import { $, request, errorBanner, gameRenderer, fillWindow, fillScores, linkPages, difficultyChoices, wireGame } from "/static/common/page.js";
 import * as sound from "/static/penalty/sound.js";
 
@@ -35,15 +35,6 @@ const spot = new THREE.Vector3();
 
 const resize = fillWindow(renderer, camera);
 
-const _q0 = new THREE.Quaternion(), _q1 = new THREE.Quaternion();
-function setPose(group, a, i, s) { // a: flat [x y z qw qx qy qz] per sample; between samples i and i+1
-  const p = 7 * i, n = Math.min(p + 7, a.length - 7);
-  group.position.set(a[p] + (a[n] - a[p]) * s, a[p + 1] + (a[n + 1] - a[p + 1]) * s, a[p + 2] + (a[n + 2] - a[p + 2]) * s);
-  _q0.set(a[p + 4], a[p + 5], a[p + 6], a[p + 3]);
-  _q1.set(a[n + 4], a[n + 5], a[n + 6], a[n + 3]);
-  group.quaternion.slerpQuaternions(_q0, _q1, s);
-}
-
 function keeperReady() { for (const [name, pose] of Object.entries(desc.keeper.ready)) if (keeper[name]) setPose(keeper[name], pose, 0, 0); }
 
 function resetBall() { ball.position.copy(spot); ball.quaternion.identity(); }
@@ -73,12 +64,7 @@ async function loadScene() {
   // the figure stands where his boot, at the contact keyframe, meets the ball on the spot
   kicker.root.position.set(spot.x - run.releaseHand[0], spot.y - run.releaseHand[1], 0);
   run.pose(0);
-  const tg = new THREE.BufferGeometry();
-  tg.setAttribute("position", new THREE.BufferAttribute(new Float32Array(3 * 2048), 3));
-  tg.setDrawRange(0, 0);
-  trail = new THREE.Line(tg, new THREE.LineBasicMaterial({ color: 0xffe9a8, transparent: true, opacity: 0.9 }));
-  trail.frustumCulled = false;
-  scene.add(trail);
+  trail = flightTrail(scene, 2048, 0xffe9a8, 0.9);
   aimMarker = new THREE.Mesh(new THREE.RingGeometry(0.09, 0.14, 40), new THREE.MeshBasicMaterial({ color: 0xff5a36, transparent: true, opacity: 0.9, side: THREE.DoubleSide, depthTest: false }));
   aimMarker.rotation.x = Math.PI / 2; // into the goal line's x-z plane
   aimMarker.renderOrder = 10;
@@ -106,13 +92,6 @@ function setPaused(p) {
 }
 api.pause = setPaused;
 
-function sampleIndex(ts, t) {
-  let i = play.i || 0;
-  while (i < ts.length - 2 && ts[i + 1] <= t) i++;
-  play.i = i;
-  return [i, Math.max(0, Math.min(1, (t - ts[i]) / Math.max(1e-9, ts[i + 1] - ts[i])))];
-}
-
 function currentKick() {
   return { aim_x_m: round(state.aim.x, 2), aim_z_m: round(state.aim.z, 2), speed_kmh: state.speed,
     topspin_rps: state.topspin, sidespin_rps: state.sidespin };
@@ -127,7 +106,7 @@ function takeKick() {
   const started = clock();
   play = { t0: started, phase: "runup", response: null, i: 0, events: [], revealed: false };
   resetBall(); keeperReady();
-  trail.geometry.setDrawRange(0, 0);
+  trail.clear();
   sound.whistle();
   request("POST", `/api/penalties/${state.shootout}/kicks`, body).then((r) => {
     api.responses.push(r);
@@ -173,19 +152,10 @@ function step(now) {
   run.pose(run.releaseT + tf);
   if (play.phase === "flight") {
     const end = tr.t[tr.t.length - 1];
-    const [i, s] = sampleIndex(tr.t, Math.min(tf, end));
-    ball.position.set(tr.x[i] + (tr.x[i + 1] - tr.x[i]) * s, tr.y[i] + (tr.y[i + 1] - tr.y[i]) * s, tr.z[i] + (tr.z[i + 1] - tr.z[i]) * s);
-    const q = tr.q, k = 4 * i;
-    _q0.set(q[k + 1], q[k + 2], q[k + 3], q[k]); _q1.set(q[k + 5], q[k + 6], q[k + 7], q[k + 4]);
-    ball.quaternion.slerpQuaternions(_q0, _q1, s);
+    const [i, s] = sampleIndex(tr.t, Math.min(tf, end), play);
+    placeBall(ball, tr, i, s);
     if (r.keeper) for (const [name, a] of Object.entries(r.keeper.bodies)) if (keeper[name]) setPose(keeper[name], a, i, s);
-    if (state.trail) {
-      const pos = trail.geometry.attributes.position, n = Math.min(i + 1, 2047);
-      for (let j = 0; j < n; j++) pos.setXYZ(j, tr.x[j], tr.y[j], tr.z[j]);
-      pos.setXYZ(n, ball.position.x, ball.position.y, ball.position.z);
-      pos.needsUpdate = true;
-      trail.geometry.setDrawRange(0, n + 1);
-    }
+    if (state.trail) trail.show(tr, i, ball.position);
     while (play.events.length && play.events[0].t <= tf) SOUNDS[play.events.shift().kind]();
     if (!play.revealed && tf >= play.reveal) reveal(r);
     if (tf >= end) {
@@ -199,7 +169,7 @@ function step(now) {
     const r2 = play.response;
     play = null;
     resetBall(); keeperReady(); run.pose(0);
-    trail.geometry.setDrawRange(0, 0);
+    trail.clear();
     state.busy = false;
     $("kick").disabled = state.finished;
     if (r2.finished) showEnd(r2);
@@ -453,7 +423,7 @@ async function main() {
   });
   ({ toggleTrail, toggleMute } = wireGame({
     state, start: startShootout, go: takeKick, goButton: "kick", setCamera, onKey,
-    trail: (on) => { if (!on) trail.geometry.setDrawRange(0, 0); },
+    trail: (on) => { if (!on) trail.clear(); },
   }));
   await Promise.all([loadScores("scores"), linkPages()]);
   requestAnimationFrame(frame);

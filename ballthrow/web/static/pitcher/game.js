@@ -2,7 +2,7 @@
 // compiled models, plays the pitcher's delivery, then the ball along the trajectory the server
 // returned, in real time. It never decides a call: the board, score and statistics shown are
 // the server's (window.ballthrow.responses keeps them, for tests and the benchmark).
-import { THREE, buildModel, addSky, addLights, applyCamera, animator } from "/static/common/field3d.js";
+import { THREE, buildModel, addSky, addLights, applyCamera, animator, sampleIndex, placeBall, flightTrail } from "/static/common/field3d.js";
 import { $, request, errorBanner, gameRenderer, fillWindow, fillScores, linkPages, difficultyChoices, wireGame } from "/static/common/page.js";
 import * as sound from "/static/pitcher/sound.js";
 
@@ -106,12 +106,7 @@ async function loadScene() {
   scene.add(pitcher.root);
   anim = animator(prop, pitcher.bodies);
   anim.pose(0);
-  const tg = new THREE.BufferGeometry();
-  tg.setAttribute("position", new THREE.BufferAttribute(new Float32Array(3 * 4096), 3));
-  tg.setDrawRange(0, 0);
-  trail = new THREE.Line(tg, new THREE.LineBasicMaterial({ color: 0xffe9a8, transparent: true, opacity: 0.85 }));
-  trail.frustumCulled = false;
-  scene.add(trail);
+  trail = flightTrail(scene, 4096, 0xffe9a8, 0.85);
   aimMarker = new THREE.Mesh(new THREE.RingGeometry(0.028, 0.04, 32), new THREE.MeshBasicMaterial({ color: 0xff5a36, transparent: true, opacity: 0.9, side: THREE.DoubleSide, depthTest: false }));
   aimMarker.rotation.x = Math.PI / 2;
   aimMarker.renderOrder = 10;
@@ -146,20 +141,6 @@ function ballInHand() {
 // ---------------------------------------------------------------- the throw
 let play = null; // {t0, phase, response, ...}
 
-function sampleAt(tr, t) {
-  const ts = tr.t;
-  let i = play.i || 0;
-  while (i < ts.length - 2 && ts[i + 1] <= t) i++;
-  play.i = i;
-  const s = Math.max(0, Math.min(1, (t - ts[i]) / Math.max(1e-9, ts[i + 1] - ts[i])));
-  const q = tr.q, k = 4 * i, k2 = k + 4;
-  return {
-    i, s,
-    x: tr.x[i] + (tr.x[i + 1] - tr.x[i]) * s, y: tr.y[i] + (tr.y[i + 1] - tr.y[i]) * s, z: tr.z[i] + (tr.z[i + 1] - tr.z[i]) * s,
-    q0: [q[k + 1], q[k + 2], q[k + 3], q[k]], q1: [q[k2 + 1], q[k2 + 2], q[k2 + 3], q[k2]],
-  };
-}
-
 function currentChoice() {
   const speed = Number($("speed").value), spin = Number($("spin").value);
   return {
@@ -177,7 +158,7 @@ function throwPitch() {
   const started = performance.now();
   play = { t0: started, phase: "windup", response: null, i: 0, events: [], crossed: false };
   ball.visible = true;
-  trail.geometry.setDrawRange(0, 0);
+  trail.clear();
   request("POST", `/api/games/${state.game}/pitches`, body).then((r) => {
     api.responses.push(r);
     if (play) { play.response = r; play.latency = performance.now() - started; }
@@ -215,19 +196,11 @@ function step(now) {
   anim.pose(anim.releaseT + tf);
   if (play.phase === "flight") {
     const end = tr.t[tr.t.length - 1];
-    const st = sampleAt(tr, Math.min(tf, end));
-    ball.position.set(st.x, st.y, st.z);
-    ball.quaternion.set(...st.q0).slerp(new THREE.Quaternion(...st.q1), st.s);
-    if (state.trail) {
-      const pos = trail.geometry.attributes.position;
-      const n = Math.min(st.i + 1, 4095);
-      for (let j = 0; j < n; j++) pos.setXYZ(j, tr.x[j], tr.y[j], tr.z[j]);
-      pos.setXYZ(n, st.x, st.y, st.z);
-      pos.needsUpdate = true;
-      trail.geometry.setDrawRange(0, n + 1);
-    }
+    const [i, s] = sampleIndex(tr.t, Math.min(tf, end), play);
+    placeBall(ball, tr, i, s);
+    if (state.trail) trail.show(tr, i, ball.position);
     while (play.events.length && play.events[0] <= tf) { play.events.shift(); sound.thud(); }
-    if (!play.crossed && st.y < PLATE_FRONT_Y) {
+    if (!play.crossed && ball.position.y < PLATE_FRONT_Y) {
       play.crossed = true;
       sound.pop();
       setTimeout(() => sound.umpire(r.call), 180 / TEMPO);
@@ -482,7 +455,7 @@ async function main() {
   });
   ({ toggleTrail, toggleMute } = wireGame({
     state, start: startGame, go: throwPitch, goButton: "throw", setCamera, onKey,
-    trail: (on) => { if (!on) trail.geometry.setDrawRange(0, 0); },
+    trail: (on) => { if (!on) trail.clear(); },
   }));
   await Promise.all([loadScores("scores"), linkPages()]);
   requestAnimationFrame(frame);
