@@ -25,7 +25,6 @@ from starlette.routing import BaseRoute, Route
 
 from ...errors import InputError
 from ...game import penalty, shootout
-from ...soccer import geometry as geo
 from ...units import MPS_TO_KMH
 from ..context import Context
 from ..http import ApiError, check_keys, choice, jsonable, number, read_json, text
@@ -80,8 +79,7 @@ def config() -> dict[str, Any]:
         "difficulties": {name: lv.as_dict() for name, lv in penalty.LEVELS.items()},
         "limits": {"aim_x_m": AIM_X_M, "aim_z_m": AIM_Z_M, "speed_kmh": SPEED_KMH, "topspin_rps": TOPSPIN_RPS,
                    "sidespin_rps": SIDESPIN_RPS, "name": NAME_LEN},  # fmt: skip
-        "goal": {"width": geo.GOAL_WIDTH, "height": geo.GOAL_HEIGHT, "post_radius": geo.POST_RADIUS,
-                 "penalty_mark": geo.PENALTY_MARK, "panels": list(geo.PANELS)},  # fmt: skip
+        "goal": scene.goal(),
         "points": {"goal": shootout.POINTS_GOAL, "top_corner": shootout.POINTS_TOP_CORNER,
                    "low_corner": shootout.POINTS_LOW_CORNER, "perfect": shootout.POINTS_PERFECT},  # fmt: skip
         "rules": shootout.RULE_TEXT,

@@ -21,6 +21,12 @@ from ..scene import describe
 KEEPER = keeper_model.KEEPER
 
 
+def goal() -> dict:
+    """The goal as the page draws and aims at it (the config's and the arena's)."""
+    return {"width": geo.GOAL_WIDTH, "height": geo.GOAL_HEIGHT, "post_radius": geo.POST_RADIUS,
+            "penalty_mark": geo.PENALTY_MARK, "panels": list(geo.PANELS)}  # fmt: skip
+
+
 def _pose(data: mujoco.MjData, body: int) -> list[float]:
     return np.round(np.concatenate([data.xpos[body], data.xquat[body]]), 5).tolist()
 
@@ -40,7 +46,6 @@ def arena() -> dict[str, Any]:
     out["ball"] = {"body": model.body(scene.ids.ball_body).name, "radius": float(model.geom_size[scene.ids.ball_geom][0]),
                    "spot": list(pitch.release.position)}  # fmt: skip
     out["keeper"] = {"prefix": prefix, "ready": {model.body(b).name[len(prefix):]: _pose(data, b) for b in keeper_bodies}}
-    out["goal"] = {"width": geo.GOAL_WIDTH, "height": geo.GOAL_HEIGHT, "post_radius": geo.POST_RADIUS,
-                   "penalty_mark": geo.PENALTY_MARK, "panels": list(geo.PANELS), "mouth_prefix": "goal/"}  # fmt: skip
+    out["goal"] = {**goal(), "mouth_prefix": "goal/"}
     out["arena"] = pitch.scene
     return out
