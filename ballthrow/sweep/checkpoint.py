@@ -38,6 +38,7 @@ class Checkpoint:
         self.spec = spec
         self._f = None
         self._synced = time.monotonic()
+        self.points: int | None = None  # finished points in the open checkpoint (None: not opened)
 
     def _read(self) -> tuple[dict | None, list[list], int]:
         """The header, the complete rows and the byte length they fill."""
@@ -59,15 +60,13 @@ class Checkpoint:
             end += len(line) + 1
         return header, rows, end
 
-    def existing(self) -> int | None:
-        """How many finished points an existing checkpoint holds (None: there is none)."""
+    def on_disk(self) -> tuple[int | None, bool]:
+        """How many finished points a checkpoint already on disk holds (None: there is none), and
+        whether this sweep wrote it."""
         header, rows, _ = self._read()
-        return None if header is None else len(rows)
-
-    def belongs(self) -> bool:
-        """Whether the checkpoint on disk was written by this sweep."""
-        header = self._read()[0] or {}
-        return header.get("format") == FORMAT and header.get("id") == self.id
+        if header is None:
+            return None, False
+        return len(rows), header.get("format") == FORMAT and header.get("id") == self.id
 
     def resume(self) -> list[list]:
         """The finished rows of this sweep, and the checkpoint opened to append the next ones."""
@@ -81,6 +80,7 @@ class Checkpoint:
         self._f = open(self.path, "r+b")  # noqa: SIM115 - kept open, closed by close()
         self._f.truncate(end)
         self._f.seek(end)
+        self.points = len(rows)
         return rows
 
     def start(self) -> None:
@@ -91,10 +91,12 @@ class Checkpoint:
         tmp.write_text(json.dumps(header, default=repr) + "\n", encoding="utf-8")
         os.replace(tmp, self.path)
         self._f = open(self.path, "ab")  # noqa: SIM115 - kept open, closed by close()
+        self.points = 0
 
     def add(self, row: list) -> None:
         self._f.write(json.dumps(row).encode() + b"\n")
         self._f.flush()
+        self.points += 1
         if time.monotonic() - self._synced > SYNC_SECONDS:
             os.fsync(self._f.fileno())
             self._synced = time.monotonic()

@@ -241,7 +241,7 @@ def write(sweep: Sweep, out: str | Path, executor: str | Executor = "processes",
         seconds = (t1 if len(done) < len(sweep.grid) else time.perf_counter()) - t0
         cp.remove()
     except BaseException:
-        if cp.existing() == 0:  # nothing finished: nothing worth keeping
+        if cp.points == 0:  # opened, and nothing finished: nothing worth keeping
             cp.remove()
         raise
     finally:
@@ -256,9 +256,9 @@ def _open_checkpoint(cp: Checkpoint, resume: bool, points: int) -> list[list]:
         if len(done) > points:
             raise InputError(f"--resume: {cp.path} holds more points than the grid has; delete it to start over")
         return done
-    held = cp.existing()
+    held, ours = cp.on_disk()
     if held:
-        if cp.belongs():
+        if ours:
             raise InputError(f"{cp.path} holds {held} finished points of this sweep: add --resume to go on from "
                              "there, or delete it to start over")  # fmt: skip
         print(f"ballthrow: replacing {cp.path} (another sweep's checkpoint)", file=sys.stderr)
