@@ -99,6 +99,7 @@ class SwingController(Controller):
         self.t_contact: float | None = None
         self.swinging = False
         self.takes = False
+        self._fitted = 0  # samples behind the last plan: the track grows at its rate, not every step
         d, n = self.geo.direction(self.theta_c, self.tilt), self.geo.normal(self.tilt)
         reach = pitch.ball.radius + self.geo.barrel
         if not 0 <= abs(self.r.undercut) < reach:
@@ -126,8 +127,9 @@ class SwingController(Controller):
         if self.swinging and t > (self.t_contact or 0) - 0.03:
             return  # committed: the last 30 ms of the swing go as planned
         times, samples = self.tracker.available(t)
-        if len(times) < 3:
-            return
+        if len(times) < 3 or len(times) == self._fitted:
+            return  # too few, or no new sample since the last plan (the same samples plan the same)
+        self._fitted = len(times)
         local = samples - self.origin
         local[:, 0] *= self.hand
         if local[-1, 1] < self.y_contact:

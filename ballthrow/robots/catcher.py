@@ -58,6 +58,7 @@ class CatcherController(Controller):
         self.target: np.ndarray | None = None  # joint targets (x, z, y)
         self.forecast_point: np.ndarray | None = None  # last forecast crossing (x, z) and time
         self.arrived = False  # the forecast time of arrival has come
+        self._fitted = 0  # samples behind the last fit: the track grows at its rate, not every step
 
     def start(self, model: mujoco.MjModel, data: mujoco.MjData) -> None:
         site = data.site_xpos[self.pocket]
@@ -79,7 +80,8 @@ class CatcherController(Controller):
         q, qd = self.drive.q(data), self.drive.qd(data)
         if self.arrived:  # hold: stop each axis where it is, the wrist giving with the ball
             self.target = q.copy()
-        elif len(times) >= 3 and samples[-1, 1] > self.plane_y:
+        elif len(times) >= 3 and samples[-1, 1] > self.plane_y and len(times) != self._fitted:
+            self._fitted = len(times)  # the same samples would give the same fit and target
             f = fit(times, samples, self.tracker.noise, self.gravity)
             tc = f.crossing(1, self.plane_y, after=float(times[-1]) - 0.05) if f is not None else None
             if tc is not None:
