@@ -95,11 +95,17 @@ class NoRule(EnsembleRule):
         return UmpireRule.legacy_summary(s)  # the keys free-space ensembles have always printed
 
 
-def rule_for(pitch: Pitch) -> EnsembleRule:
+def ruling_judge(pitch: Pitch) -> tuple[Any, EnsembleRule]:
+    """The scene's first judge that the ensemble engine can rule with, and its rule (None and
+    :class:`NoRule` where no judge has one)."""
     from ..judges import judges_for
 
     for j in judges_for(pitch):
         rule = j.ensemble_rule(pitch)
         if rule is not None:
-            return rule
-    return NoRule()
+            return j, rule
+    return None, NoRule()
+
+
+def rule_for(pitch: Pitch) -> EnsembleRule:
+    return ruling_judge(pitch)[1]

@@ -96,17 +96,16 @@ SUMMARIES: Registry[type[PointSummary]] = Registry(
 def summaries_for(pitch: Pitch) -> list[PointSummary]:
     """The summary of the judge the ensemble engine rules the pitch with, or the flight summary
     of a scene nobody judges."""
-    from ..judges import judges_for
+    from ..ensemble.rules import ruling_judge
 
-    for j in judges_for(pitch):
-        if j.ensemble_rule(pitch) is None:
-            continue
-        try:
-            return [SUMMARIES.get(j.name)()]
-        except UnknownNameError:
-            raise InputError(f"sweep: the {j.name} judge has no sweep summary (register a PointSummary under "
-                             f"{j.name!r} in ballthrow.sweep.SUMMARIES)") from None  # fmt: skip
-    return [SUMMARIES.get(NO_JUDGE)()]
+    j, _ = ruling_judge(pitch)
+    if j is None:
+        return [SUMMARIES.get(NO_JUDGE)()]
+    try:
+        return [SUMMARIES.get(j.name)()]
+    except UnknownNameError:
+        raise InputError(f"sweep: the {j.name} judge has no sweep summary (register a PointSummary under "
+                         f"{j.name!r} in ballthrow.sweep.SUMMARIES)") from None  # fmt: skip
 
 
 class RuleSummary(PointSummary):
