@@ -34,5 +34,13 @@ export function envelope(a, node, t0, peak, attack, decay) {
   return g;
 }
 
+// noise through a biquad filter: [the source to start, the filter to connect on]
+export function filtered(a, seconds, type, freq, q) {
+  const n = noise(a, seconds), f = a.createBiquadFilter();
+  f.type = type; f.frequency.value = freq; f.Q.value = q;
+  n.connect(f);
+  return [n, f];
+}
+
 export function isMuted() { return muted; }
 export function setMuted(m) { muted = m; localStorage.setItem("ballthrow.muted", m ? "1" : "0"); if (m && ctx) ctx.suspend(); }

@@ -1,14 +1,6 @@
 // The shoot-out's sounds: the referee's whistle, the boot on the ball, the woodwork's clang, the
 // net, the keeper's gloves, the crowd. Built on /static/common/audio.js (muting is shared).
-import { audio, noise, envelope as env } from "/static/common/audio.js";
-
-function filtered(a, seconds, type, freq, q) {
-  const n = noise(a, seconds), f = a.createBiquadFilter();
-  f.type = type; f.frequency.value = freq; f.Q.value = q;
-  n.connect(f);
-  return [n, f];
-}
-
+import { audio, envelope as env, filtered } from "/static/common/audio.js";
 
 export function whistle() { // a pea whistle: a trill near 3 kHz
   const a = audio(); if (!a) return;
@@ -58,9 +50,6 @@ export function crowd(happy) { // a crowd: band-passed noise swelling (a roar) o
   const [n, f] = filtered(a, len, "bandpass", happy ? 900 : 420, 0.6);
   f.frequency.setValueAtTime(happy ? 700 : 520, t);
   f.frequency.linearRampToValueAtTime(happy ? 1100 : 300, t + len);
-  const g = a.createGain();
-  g.gain.setValueAtTime(0.0001, t);
-  g.gain.exponentialRampToValueAtTime(happy ? 0.5 : 0.25, t + (happy ? 0.25 : 0.15));
-  g.gain.exponentialRampToValueAtTime(0.0001, t + len);
-  f.connect(g); g.connect(a.destination); n.start(t);
+  const rise = happy ? 0.25 : 0.15;
+  env(a, f, t, happy ? 0.5 : 0.25, rise, len - rise); n.start(t);
 }

@@ -1,13 +1,12 @@
 // The pitcher game's sound effects: the mitt's pop, the umpire's call (a sawtooth voice through
 // two formant filters), a bounce, a panel falling. Built on /static/common/audio.js.
-import { audio, noise, envelope } from "/static/common/audio.js";
+import { audio, envelope, filtered } from "/static/common/audio.js";
 
 export function pop() { // leather on leather: a bright noise crack over a low thump
   const a = audio(); if (!a) return;
   const t = a.currentTime;
-  const n = noise(a, 0.12), bp = a.createBiquadFilter();
-  bp.type = "bandpass"; bp.frequency.value = 1900; bp.Q.value = 0.9;
-  n.connect(bp); envelope(a, bp, t, 0.9, 0.002, 0.07); n.start(t);
+  const [n, bp] = filtered(a, 0.12, "bandpass", 1900, 0.9);
+  envelope(a, bp, t, 0.9, 0.002, 0.07); n.start(t);
   const o = a.createOscillator(); o.frequency.setValueAtTime(170, t); o.frequency.exponentialRampToValueAtTime(70, t + 0.1);
   envelope(a, o, t, 0.6, 0.003, 0.12); o.start(t); o.stop(t + 0.2);
 }
@@ -15,9 +14,8 @@ export function pop() { // leather on leather: a bright noise crack over a low t
 export function thud() {
   const a = audio(); if (!a) return;
   const t = a.currentTime;
-  const n = noise(a, 0.15), lp = a.createBiquadFilter();
-  lp.type = "lowpass"; lp.frequency.value = 500;
-  n.connect(lp); envelope(a, lp, t, 0.5, 0.004, 0.1); n.start(t);
+  const [n, lp] = filtered(a, 0.15, "lowpass", 500, 1); // Q 1: the filter's default
+  envelope(a, lp, t, 0.5, 0.004, 0.1); n.start(t);
 }
 
 export function clack() { // a panel knocked out
@@ -32,9 +30,9 @@ export function clack() { // a panel knocked out
 export function whoosh() {
   const a = audio(); if (!a) return;
   const t = a.currentTime;
-  const n = noise(a, 0.35), bp = a.createBiquadFilter();
-  bp.type = "bandpass"; bp.Q.value = 2; bp.frequency.setValueAtTime(400, t); bp.frequency.exponentialRampToValueAtTime(2500, t + 0.3);
-  n.connect(bp); envelope(a, bp, t, 0.18, 0.05, 0.25); n.start(t);
+  const [n, bp] = filtered(a, 0.35, "bandpass", 400, 2);
+  bp.frequency.setValueAtTime(400, t); bp.frequency.exponentialRampToValueAtTime(2500, t + 0.3);
+  envelope(a, bp, t, 0.18, 0.05, 0.25); n.start(t);
 }
 
 // vowels as (F1, F2) formants, each segment [F1, F2, seconds, pitch Hz]
