@@ -8,6 +8,7 @@ Built without pyplot (no global state); artists carry a ``gid`` ("background-FF"
 
 from __future__ import annotations
 
+import math
 from collections import defaultdict
 from dataclasses import dataclass
 from pathlib import Path
@@ -15,11 +16,11 @@ from typing import Any
 
 import numpy as np
 from matplotlib.figure import Figure
-from matplotlib.patches import Ellipse
 
 from ..baseball.statcast import read_rows
 from ..outputs import atomic_path
 from ..units import M_TO_IN
+from ..viz.plots import cov_ellipse
 
 # Baseball Savant's pitch-type colours
 PITCH_COLOURS = {
@@ -72,13 +73,6 @@ def background_points(source: Any, jitter: bool = True) -> dict[str, np.ndarray]
     }
 
 
-def _ellipse(mean: np.ndarray, cov: np.ndarray, **kw: Any) -> Ellipse:
-    vals, vecs = np.linalg.eigh(cov)
-    angle = float(np.degrees(np.arctan2(vecs[1, 1], vecs[0, 1])))
-    w, h = 2 * np.sqrt(CHI2_90 * np.maximum(vals[::-1], 0))
-    return Ellipse(tuple(mean), float(w), float(h), angle=angle, **kw)
-
-
 def movement_chart(pitches: list[ChartPitch], background: Any = None, title: str = "") -> Figure:
     fig = Figure(figsize=(7.5, 7.0), dpi=120)
     ax = fig.add_subplot()
@@ -91,7 +85,7 @@ def movement_chart(pitches: list[ChartPitch], background: Any = None, title: str
         c = colour(p.pitch_type, i)
         if p.cov is not None and p.measured is not None:
             mean = np.array(p.measured) * M_TO_IN
-            ax.add_patch(_ellipse(mean, np.array(p.cov) * M_TO_IN**2, fill=False, lw=1.8, color=c,
+            ax.add_patch(cov_ellipse(mean, np.array(p.cov) * M_TO_IN**2, math.sqrt(CHI2_90), fill=False, lw=1.8, color=c,
                                   gid=f"ellipse-{p.name}"))  # fmt: skip
         if p.measured is not None:
             ax.plot(*(np.array(p.measured) * M_TO_IN), "o", ms=11, mfc="none", mec="k", mew=1.5,

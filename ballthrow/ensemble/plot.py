@@ -10,12 +10,13 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
-from matplotlib.patches import Ellipse, Rectangle  # noqa: E402
+from matplotlib.patches import Rectangle  # noqa: E402
 
 from ..baseball.zone import PLATE_HALF_WIDTH  # noqa: E402
 from ..outputs import atomic_path  # noqa: E402
 from ..pitch import Pitch  # noqa: E402
 from ..units import FT  # noqa: E402
+from ..viz.plots import cov_ellipse  # noqa: E402
 
 
 def zone_chart(pitch: Pitch, summary, path: str | Path) -> Path:  # noqa: ANN001 - ensemble.Summary
@@ -31,12 +32,9 @@ def zone_chart(pitch: Pitch, summary, path: str | Path) -> Path:  # noqa: ANN001
     d = summary.as_dict()
     if summary.plate.n > 2:
         mean, cov = summary.plate.mean / FT, summary.plate.cov / FT**2
-        vals, vecs = np.linalg.eigh(cov)
-        angle = np.degrees(np.arctan2(vecs[1, 1], vecs[0, 1]))
         for k in (1, 2):
-            w, h = 2 * k * np.sqrt(np.maximum(vals[::-1], 0))
-            ax.add_patch(Ellipse(mean, w, h, angle=angle, fill=False, lw=1.5, ls="--" if k == 2 else "-",
-                                 color="k", label=f"{k}-sigma"))  # fmt: skip
+            ax.add_patch(cov_ellipse(mean, cov, k, fill=False, lw=1.5, ls="--" if k == 2 else "-", color="k",
+                                     label=f"{k}-sigma"))  # fmt: skip
         ax.plot(*mean, "k+", ms=12)
     p = d["strike_probability"]
     lo, hi = d["strike_probability_95"] or (np.nan, np.nan)

@@ -16,7 +16,7 @@ from pathlib import Path
 import matplotlib
 import numpy as np
 from matplotlib.figure import Figure
-from matplotlib.patches import Circle, Polygon, Rectangle
+from matplotlib.patches import Circle, Ellipse, Polygon, Rectangle
 
 from ..baseball.umpire import UMPIRE, Call, plate_crossing
 from ..baseball.zone import PLATE_FRONT_Y, PLATE_HALF_WIDTH, PLATE_XY
@@ -47,6 +47,15 @@ class Field:
     mound_height: float
     rubber: tuple[float, float, float, float]  # x half-width, y front, y back, z top
 
+
+
+def cov_ellipse(mean: Sequence[float], cov: np.ndarray, scale: float, **kw: object) -> Ellipse:
+    """The ellipse of a 2-D covariance, ``scale`` standard deviations along each principal axis
+    (1 or 2 for sigma ellipses, sqrt(chi2) for a probability)."""
+    vals, vecs = np.linalg.eigh(cov)
+    angle = float(np.degrees(np.arctan2(vecs[1, 1], vecs[0, 1])))
+    w, h = 2 * scale * np.sqrt(np.maximum(vals[::-1], 0))
+    return Ellipse(tuple(mean), float(w), float(h), angle=angle, **kw)
 
 def field_of(pitch: Pitch) -> Field | None:
     """The mound and rubber of the pitch's scene, if it has them (the field does)."""
