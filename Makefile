@@ -4,7 +4,7 @@ PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.installed
 export MUJOCO_GL ?= egl
 
-.PHONY: demo test lint bench bench-game clean
+.PHONY: demo test lint bench bench-game docs docs-serve clean
 
 $(STAMP): pyproject.toml tests/example_sport/pyproject.toml
 	python3 -m venv $(VENV)
@@ -27,5 +27,12 @@ bench: $(STAMP)
 bench-game: $(STAMP)
 	$(PY) benchmarks/game.py
 
+# the docs site (mkdocs.yml) into site/; `make test` builds it too, strictly, inside pytest (tests/docs)
+docs: $(STAMP)
+	$(VENV)/bin/mkdocs build --strict --site-dir site
+
+docs-serve: $(STAMP)
+	$(VENV)/bin/mkdocs serve --dev-addr 127.0.0.1:8001
+
 clean:
-	rm -rf $(VENV) renders/*.mp4 .pytest_cache
+	rm -rf $(VENV) site renders/*.mp4 .pytest_cache
