@@ -141,7 +141,9 @@ def api_pages(envs: bool) -> dict[str, str]:
 
     top = ["# `ballthrow`", "", "Every public name of the package (`ballthrow.__all__`), from its docstrings.", ""]
     for name in ballthrow.__all__:
-        top += [f"::: ballthrow.{name}", "    options:", "      show_root_heading: true", "      show_root_full_path: false", ""]
+        obj = getattr(ballthrow, name)  # where it is defined: `ballthrow.throw` is a module and a function
+        where = f"{obj.__module__}.{obj.__qualname__}" if hasattr(obj, "__qualname__") else f"ballthrow.{name}"
+        top += [f"::: {where}", "    options:", "      show_root_heading: true", "      show_root_full_path: false", ""]
     plug = ["# The plugin API", "", "What a sport's package uses: [Writing your own sport](../../plugins.md) walks "
             "through them with the example sport (`tests/example_sport`).", ""]  # fmt: skip
     for title, names in PLUGIN_API:
