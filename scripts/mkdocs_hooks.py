@@ -166,13 +166,19 @@ def api_pages(envs: bool) -> dict[str, str]:
 _state: dict = {}
 
 
+def root() -> Path:
+    """The repository being built: mkdocs.yml's folder (not this file's, which may be a link)."""
+    return _state.get("root", ROOT)
+
+
 def _readme_plan() -> split_readme.Plan:
-    return split_readme.plan((ROOT / "README.md").read_text())
+    return split_readme.plan((root() / "README.md").read_text())
 
 
 def on_config(config, **kwargs):  # noqa: ANN001, ANN201
     """The generated parts of the navigation: one entry per command, the envs page where it
     exists, the README's sections that have no place yet ("More")."""
+    _state["root"] = Path(config.config_file_path).parent
     with contextlib.redirect_stdout(io.StringIO()):
         commands = list(command_parsers())
     _state["envs"] = envs = envs_available()
@@ -212,10 +218,10 @@ def on_files(files: Files, config, **kwargs):  # noqa: ANN001, ANN201
     for uri, text in generated.items():
         files.append(File.generated(config, uri, content=text))
     for folder in SERVED:
-        for path in sorted((ROOT / folder).glob("*")):
+        for path in sorted((root() / folder).glob("*")):
             if path.is_file() and not path.name.startswith("."):
-                uri = str(path.relative_to(ROOT))
-                files.append(File(uri, src_dir=str(ROOT), dest_dir=config["site_dir"], use_directory_urls=False))
+                uri = str(path.relative_to(root()))
+                files.append(File(uri, src_dir=str(root()), dest_dir=config["site_dir"], use_directory_urls=False))
     return files
 
 
@@ -229,7 +235,7 @@ def on_page_markdown(markdown: str, page, config, files: Files, **kwargs):  # no
     merge = _state.setdefault("plan", _readme_plan()).merges.get(f"docs/{page.file.src_uri}")
     if merge:  # before the split: the README's section that goes into this page, as the split puts it
         markdown = split_readme.insert_after_title(markdown, merge)
-    docs_rel = Path(config["docs_dir"]).resolve().relative_to(ROOT).as_posix()
+    docs_rel = Path(config["docs_dir"]).relative_to(root()).as_posix()
 
     def fix(url: str) -> str:
         if re.match(r"^[a-z][a-z0-9+.-]*:", url, re.I) or url.startswith(("/", "#")):

@@ -59,8 +59,7 @@ SCREENSHOTS = (("renders/showcase/docs-home.png", "the docs site's home page"),
 # the README's links into the site, in this order (pages from PAGES are added after these)
 SITE_LINKS = (
     ("Install", "docs/install.md"), ("Tutorials", "docs/tutorials/index.md"), ("Gallery", "docs/gallery.md"),
-    ("Writing your own sport", "docs/plugins.md"), ("API reference", "docs/reference/api/index.md"),
-    ("CLI reference", "docs/reference/cli.md"), ("The web API", "docs/web.md"), ("Changelog", "docs/changelog.md"),
+    ("Writing your own sport", "docs/plugins.md"), ("The web API", "docs/web.md"), ("Changelog", "docs/changelog.md"),
 )  # fmt: skip
 FENCE = re.compile(r"^\s*(```|~~~)")
 LINK = re.compile(r"(!?\[[^\]]*\]\()([^)\s]+)(\s+\"[^\"]*\")?\)")
@@ -235,10 +234,11 @@ def readme(head: list[str], sections: list[Section], p: Plan) -> str:
     if rows:
         lines += ["## Commands", "", "| command | what it does |", "|---|---|"]
         lines += [f"| `ballthrow {name}` | {what} |" for name, what in rows]
-        lines += ["", "Every command's flags: the [command overview](docs/reference/commands.md) and the "
-                      "[CLI reference](docs/reference/cli.md) (generated from the parser), or `ballthrow COMMAND --help`.", ""]  # fmt: skip
+        lines += ["", "Every command's flags: the [command overview](docs/reference/commands.md), the site's CLI "
+                      "reference (one page per command, generated from the parser), or `ballthrow COMMAND --help`.", ""]  # fmt: skip
     lines += ["## Documentation", "", "The docs site: `make docs` builds it into `site/`, `make docs-serve` serves it on "
-              "http://127.0.0.1:8001. Its pages, readable here too:", ""]  # fmt: skip
+              "http://127.0.0.1:8001. The API reference (from the docstrings) and the CLI reference (from the parser) are "
+              "generated there at every build; its other pages are readable here too:", ""]  # fmt: skip
     seen = set()
     for title, path in SITE_LINKS:
         lines.append(f"- [{title}]({path})")
