@@ -29,10 +29,10 @@ bench-game: $(STAMP)
 
 # the docs site (mkdocs.yml) into site/; `make test` builds it too, strictly, inside pytest (tests/docs)
 docs: $(STAMP)
-	$(VENV)/bin/mkdocs build --strict --site-dir site
+	NO_MKDOCS_2_WARNING=1 $(VENV)/bin/mkdocs build --strict --site-dir site
 
 docs-serve: $(STAMP)
-	$(VENV)/bin/mkdocs serve --dev-addr 127.0.0.1:8001
+	NO_MKDOCS_2_WARNING=1 $(VENV)/bin/mkdocs serve --dev-addr 127.0.0.1:8001
 
 clean:
 	rm -rf $(VENV) site renders/*.mp4 .pytest_cache

@@ -98,5 +98,6 @@ nav:
       - Commands at a glance: reference/commands.md
       - The web API contract: web.md
       - Layout: reference/layout.md
+      - The docs and their tests: reference/docs-site.md
   - Benchmarks: benchmarks.md
   - Changelog: changelog.md

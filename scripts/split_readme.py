@@ -49,6 +49,7 @@ PAGES: dict[str, tuple[str, str]] = {
     "Python API and architecture": ("docs/guide/python-api.md", "new"),
     "Benchmarks": ("docs/benchmarks.md", "new"),
     "Layout": ("docs/reference/layout.md", "new"),
+    "Documentation and its tests": ("docs/reference/docs-site.md", "new"),
 }
 UNKNOWN_DIR = "docs/more"
 MAX_README_LINES = 250

@@ -12,7 +12,8 @@ The conventions (a page says them in HTML comments, which neither GitHub nor the
 
 Sizes are shrunk, nothing else changes: ``-n N`` to at most :data:`SMALL_N`, grid counts
 (``KEY=START:STOP:COUNT``) to at most 2, ``--episodes`` / ``--popsize`` / ``--batch`` / ``--render``
-to small numbers, ``render`` / ``demo`` / ``paper`` draw small draft videos; a server command
+to small numbers, ``render`` / ``demo`` / ``paper`` draw small draft videos in real time (``paper``
+with 4 runs per spread); a server command
 (``play``, ``workbench``) gets ``--no-browser``, a free port and its own score file, and passes
 once its page answers. Everything runs from a scratch folder that links the repository's data/,
 tests/ and examples/ (so ``renders/`` there is fresh and nothing in renders/showcase is touched).
@@ -40,11 +41,11 @@ SHELL_LANGS = {"sh", "bash", "shell", "console", ""}
 SERVERS = {"play": "/", "workbench": "/workbench"}
 SMALL_FLAGS = {"-n": SMALL_N, "--episodes": 16, "--popsize": 4, "--batch": 2, "--render": 1, "--runs": 4,
                "--overlay": 2}  # fmt: skip
-VIDEO = {"render": ["--size", "320x180", "--quality", "draft", "--fps", "10"],
-         "demo": ["--size", "320x180", "--quality", "draft", "--fps", "10"],
-         "paper": ["--size", "320x180", "--quality", "draft", "--fps", "10"]}  # fmt: skip
+SMALL_VIDEO = ["--size", "160x90", "--quality", "draft", "--fps", "10", "--slowmo", "1"]
+# flags added to a command (after its own, so they win): small draft videos, few realisations
+ADDED = {"render": SMALL_VIDEO, "demo": SMALL_VIDEO, "paper": [*SMALL_VIDEO, "--runs", "4", "--overlay", "2"]}
 LINKED = ("data", "tests", "examples", "models")
-MARK = re.compile(r"<!--\s*docs-test:\s*(not run|needs-module|parse-only)\s*(.*?)\s*-->")
+MARK = re.compile(r"^\s*<!--\s*docs-test:\s*(not run|needs-module|parse-only)\s*(.*?)\s*-->")
 FENCE = re.compile(r"^(\s*)(```+|~~~+)\s*([\w+-]*)(.*)$")
 
 
@@ -145,8 +146,8 @@ def small(words: list[str]) -> list[str]:
             m = re.fullmatch(r"(.*:)(\d+)", out[k + 1])
             if m:
                 out[k + 1] = m.group(1) + str(min(int(m.group(2)), 2))
-    if out and out[0] in VIDEO:
-        out += VIDEO[out[0]]
+    if out and out[0] in ADDED:
+        out += ADDED[out[0]]
     return out
 
 
@@ -183,10 +184,17 @@ def run_command(command: str, cwd: Path, timeout: float = 600) -> None:
             proc.terminate()
             proc.wait(60)
         return
-    done = subprocess.run(argv, cwd=cwd, timeout=timeout, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
-    print(done.stdout[-3000:], flush=True)
-    if done.returncode != 0:
-        raise AssertionError(f"{command!r} exited {done.returncode}:\n{done.stdout[-3000:]}")
+    # in this process, as `ballthrow` would run it (its own exit status, its own output), without a
+    # fresh interpreter's imports for each of a page's commands
+    from ballthrow.cli.app import main as ballthrow_main
+
+    try:
+        status = ballthrow_main(words)
+    except SystemExit as e:  # argparse's usage errors
+        status = e.code
+    sys.stdout.flush()
+    if status not in (0, None):
+        raise AssertionError(f"{command!r} exited {status}")
 
 
 def scratch(path: Path) -> Path:
