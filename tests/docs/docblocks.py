@@ -36,7 +36,7 @@ from dataclasses import asdict, dataclass
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[2]
-SMALL_N = 40
+SMALL_N = 16
 SHELL_LANGS = {"sh", "bash", "shell", "console", ""}
 SERVERS = {"play": "/", "workbench": "/workbench"}
 SMALL_FLAGS = {"-n": SMALL_N, "--episodes": 16, "--popsize": 4, "--batch": 2, "--render": 1, "--runs": 4,

@@ -32,6 +32,7 @@ def test_one_cli_page_per_command_from_the_parser(site):
     from ballthrow.cli import app
 
     table = app.command_table()
+    assert not (ROOT / "docs/reference/cli").exists() and not (ROOT / "docs/reference/cli.md").exists()  # never by hand
     for name in table:
         html = (site / "reference/cli" / name / "index.html").read_text()
         assert f"ballthrow {name}" in html and "usage: ballthrow " + name in html
