@@ -86,6 +86,7 @@ nav:
           - The umpire and Statcast: sports/umpire-statcast.md
           - Pitch design: pitch-design.md
           - Robots: robots.md
+          - Robots that learn (Gymnasium): guide/envs.md
       - Soccer: soccer-model.md
       - Cricket: cricket-model.md
       - Writing your own sport: plugins.md

@@ -40,6 +40,7 @@ PAGES: dict[str, tuple[str, str]] = {
     "Video": ("docs/guide/video.md", "new"),
     "Pitch design": ("docs/pitch-design.md", "merge"),
     "Robots: catching and hitting": ("docs/robots.md", "merge"),
+    "Robots that learn (Gymnasium)": ("docs/guide/envs.md", "new"),
     "Ensembles": ("docs/guide/ensembles.md", "new"),
     "Sweeps": ("docs/sweep.md", "merge"),
     "Reproducing the paper": ("docs/paper.md", "merge"),
