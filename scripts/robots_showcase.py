@@ -14,10 +14,10 @@ from pathlib import Path
 
 os.environ.setdefault("MUJOCO_GL", "egl")
 
+from ballthrow.cli.robots import swing_pitch  # noqa: E402
 from PIL import Image  # noqa: E402
 
 from ballthrow import load_pitch, throw  # noqa: E402
-from ballthrow.cli.robots import swing_pitch  # noqa: E402
 from ballthrow.viz.render import FrameMaker, RenderOptions, render_pitch  # noqa: E402
 
 
