@@ -16,10 +16,13 @@ $(STAMP): pyproject.toml tests/example_sport/pyproject.toml
 demo: $(STAMP)
 	$(VENV)/bin/ballthrow demo
 
+# the suite runs on every core (pytest-xdist; compiled kernels are cached on disk, shared by the
+# workers); PYTEST_WORKERS=0 runs it in one process
+PYTEST_WORKERS ?= auto
 test: $(STAMP)
 	$(VENV)/bin/ruff check ballthrow tests benchmarks
 	$(VENV)/bin/lint-imports
-	$(PY) -m pytest -q
+	$(PY) -m pytest -q -n $(PYTEST_WORKERS)
 
 bench: $(STAMP)
 	$(PY) benchmarks/run_all.py
