@@ -5,9 +5,11 @@
     python benchmarks/run_all.py --only callback ensemble render
 
 1. callback: MuJoCo steps/s with ballthrow's passive callback vs bare mj_step, same model
-   and integrator (target: >= 40% of bare).
-1b. threads: whole pitches/s of the MuJoCo path (compile, step, record) on 1 and 2 threads,
-   and on 2 processes, against the 1-thread figure of the same run.
+   and integrator: the native callback (target: >= 85% of bare, field scene, RK4) and the Python
+   one (BALLTHROW_NATIVE_CALLBACK=0, the reference).
+1b. threads: steps/s of bare stepping with the callback on 2 threads against 1 (native target:
+   >= 1.8x, given two idle cores), and whole pitches/s of the MuJoCo path (compile, step, record)
+   on 1 and 2 threads, and on 2 processes, against the 1-thread figure of the same run.
 2. ensemble: stochastic pitches/s of the ensemble engine (0.5 s flights, 1 ms steps, RK4,
    noise on) on 1 and all cores vs the MuJoCo path's one-pitch-at-a-time loop (target:
    >= 50,000/s), and the peak memory of N = 10^6 (target: a few GiB at most).
@@ -26,6 +28,7 @@ import resource
 import subprocess
 import sys
 import tempfile
+import threading
 import time
 from pathlib import Path
 
@@ -33,7 +36,7 @@ os.environ.setdefault("MUJOCO_GL", "egl")
 
 import mujoco  # noqa: E402
 import numpy as np  # noqa: E402
-from common import table  # noqa: E402 - benchmarks/common.py, beside this script
+from common import load, table  # noqa: E402 - benchmarks/common.py, beside this script
 
 from ballthrow import ensemble, load_pitch, simulate  # noqa: E402
 from ballthrow.physics.callback import PassiveForces  # noqa: E402
@@ -62,20 +65,66 @@ def bench_callback(quick: bool) -> None:
             model, ids = compiled.model, compiled.ids
             data = mujoco.MjData(model)
             model.opt.gravity[:] = 0  # keep the ball in the air for the whole run
-            best_bare = best_cb = 0.0
-            for _ in range(3):
-                set_release(model, data, ids, p)
-                best_bare = max(best_bare, steps_per_second(model, data, n))
-                set_release(model, data, ids, p)
-                with PassiveForces(data, ids.ball_body, ids.dof, law_for(p)):
-                    best_cb = max(best_cb, steps_per_second(model, data, n))
-            rows.append((scene, integrator, f"{best_bare:,.0f}", f"{best_cb:,.0f}", f"{best_cb / best_bare:.0%}"))
-    table("MuJoCo path: steps per second, callback vs bare mj_step (best of 3)",
-          ("scene", "integrator", "bare mj_step", "with callback", "ratio (target >= 40%)"), rows)  # fmt: skip
+            best = {"bare": 0.0, "native": 0.0, "python": 0.0}
+            for _ in range(3):  # interleaved: a busy neighbour slows all three alike
+                for kind in best:
+                    set_release(model, data, ids, p)
+                    if kind == "bare":
+                        rate = steps_per_second(model, data, n)
+                    else:
+                        with PassiveForces(data, ids.ball_body, ids.dof, law_for(p), native=kind == "native") as f:
+                            assert f.native == (kind == "native"), f.why_python
+                            rate = steps_per_second(model, data, n)
+                    best[kind] = max(best[kind], rate)
+            bare = best["bare"]
+            rows.append((scene, integrator, f"{bare:,.0f}", f"{best['native']:,.0f}", f"{best['native'] / bare:.0%}",
+                         f"{best['python']:,.0f}", f"{best['python'] / bare:.0%}"))  # fmt: skip
+    table(f"MuJoCo path: steps per second, callback vs bare mj_step (best of 3; load {load()})",
+          ("scene", "integrator", "bare mj_step", "native callback", "ratio (target >= 85%)",
+           "Python callback", "ratio"), rows)  # fmt: skip
+
+
+def _stepping(model: mujoco.MjModel, p, native: bool, threads: int, n: int) -> float:  # noqa: ANN001
+    """Steps per second of ``threads`` threads, each stepping its own MjData ``n`` times with the
+    force law installed (started together)."""
+    datas = [mujoco.MjData(model) for _ in range(threads)]
+    ids = compile_scene(p).ids
+    barrier = threading.Barrier(threads + 1)
+
+    def run(data: mujoco.MjData) -> None:
+        set_release(model, data, ids, p)
+        with PassiveForces(data, ids.ball_body, ids.dof, law_for(p), native=native):
+            barrier.wait()
+            for _ in range(n):
+                mujoco.mj_step(model, data)
+
+    workers = [threading.Thread(target=run, args=(d,)) for d in datas]
+    for w in workers:
+        w.start()
+    barrier.wait()
+    t0 = time.perf_counter()
+    for w in workers:
+        w.join()
+    return threads * n / (time.perf_counter() - t0)
 
 
 def bench_threads(quick: bool) -> None:
     from concurrent.futures import ProcessPoolExecutor, ThreadPoolExecutor
+
+    # bare stepping with the callback: what threads gain once the law holds no GIL
+    sp = load_pitch("fastball", ["scene=field", "sim.integrator=RK4", "model.spin_damping=1e-6"])
+    model = compile_scene(sp).model
+    model.opt.gravity[:] = 0  # keep the ball in the air for the whole run
+    steps = 3000 if quick else 20000
+    rates = {(native, k): 0.0 for native in (True, False) for k in (1, 2)}
+    for _ in range(3):
+        for key in rates:
+            rates[key] = max(rates[key], _stepping(model, sp, key[0], key[1], steps))
+    table(f"MuJoCo path: steps per second stepping with the callback on threads (field, RK4, best of 3; "
+          f"{os.cpu_count()} cores, load {load()})",
+          ("callback", "1 thread", "2 threads", "2 threads vs 1 (target >= 1.8x, native)"),
+          [("native" if native else "Python", f"{rates[native, 1]:,.0f}", f"{rates[native, 2]:,.0f}",
+            f"{rates[native, 2] / rates[native, 1]:.2f}x") for native in (True, False)])  # fmt: skip
 
     p = load_pitch("wild-wind", BENCH_PITCH)
     n = 60 if quick else 240
@@ -98,7 +147,7 @@ def bench_threads(quick: bool) -> None:
             best["2 threads"] = max(best["2 threads"], run(threads))
             best["2 processes"] = max(best["2 processes"], run(procs))
     base = best["1 thread"]
-    table(f"MuJoCo path: whole pitches per second on threads (wild-wind, {n} pitches, best of 3)",
+    table(f"MuJoCo path: whole pitches per second on threads (wild-wind, {n} pitches, best of 3; load {load()})",
           ("runs on", "pitches/s", "vs 1 thread"),
           [(k, f"{v:,.0f}", f"{v / base:.2f}x") for k, v in best.items()])  # fmt: skip
 

@@ -21,16 +21,15 @@ import inspect
 import os
 import re
 import sys
-import tempfile
 import threading
 from collections.abc import Callable
-from pathlib import Path
 from types import ModuleType
 
 import numba
 
 from ..physics import attitude, noise
 from ..physics.laws import ForceLaw
+from ..physics.native import cache_dir  # the kernels' directory, shared with the native callback
 from . import kernel
 from .rules import Target
 
@@ -38,24 +37,6 @@ _BIND = re.compile(r"^_TEMPLATE = .*?# BIND-END\n", re.M | re.S)
 NO_TARGET = Target("ballthrow.ensemble.no_target", "distance", "sweep")
 _modules: dict[tuple[str, str], ModuleType] = {}
 _lock = threading.Lock()
-
-
-def cache_dir() -> Path:
-    for candidate in (
-        os.environ.get("BALLTHROW_CACHE_DIR"),
-        os.path.join(os.environ.get("XDG_CACHE_HOME") or os.path.expanduser("~/.cache"), "ballthrow"),
-        os.path.join(tempfile.gettempdir(), f"ballthrow-cache-{os.getuid() if hasattr(os, 'getuid') else 0}"),
-    ):
-        if not candidate:
-            continue
-        path = Path(candidate) / "kernels"
-        try:
-            path.mkdir(parents=True, exist_ok=True)
-        except OSError:
-            continue
-        if os.access(path, os.W_OK):
-            return path
-    raise OSError("no writable directory for ballthrow's compiled kernels; set BALLTHROW_CACHE_DIR")
 
 
 def _digest(law: type[ForceLaw], target: Target) -> str:

@@ -90,7 +90,9 @@ class Stepper:
     controllers drawn from ``rng``, stopped by ``judges`` (their stop rules). ``controllers``
     replaces those the scene's robots and actors bring (made here, each on its own stream of
     ``rng``, when None). ``stop_at_events=False`` runs the whole duration; ``orientation`` is
-    the ball's attitude at release (:func:`set_release`).
+    the ball's attitude at release (:func:`set_release`); ``native`` runs the force law compiled
+    in the passive callback or as Python (None: ``BALLTHROW_NATIVE_CALLBACK``, native by default;
+    :class:`~.callback.PassiveForces`).
 
     :meth:`run` is the whole run; its parts, in order, inside ``with stepper.forces:``
     (the law's passive forces, installed for this run's ``MjData``): :meth:`start`, :meth:`step`
@@ -108,6 +110,7 @@ class Stepper:
         *,
         stop_at_events: bool = True,
         orientation: np.ndarray | None = None,
+        native: bool | None = None,
     ):
         self.scene, self.pitch, self.law, self.rng = scene, pitch, law, rng
         self.model, self.ids = model, ids = scene.model, scene.ids
@@ -127,7 +130,7 @@ class Stepper:
         self.watchers = [w for j in judges if (w := (j.stop_rule(pitch), j.stop_event(pitch))) != (None, None)]
         self.rec = Recorder(model, data, ids, n + 1)
         self.contacts = Contacts(scene, model)
-        self.forces = PassiveForces(data, ids.ball_body, ids.dof, law, label=f"pitch {pitch.name!r}")
+        self.forces = PassiveForces(data, ids.ball_body, ids.dof, law, label=f"pitch {pitch.name!r}", native=native)
         self.gravity = np.array([0.0, 0.0, -pitch.model.gravity])
         radius = pitch.ball.radius
         self.beta = pitch.ball.moment_of_inertia / (pitch.ball.mass * radius * radius)
