@@ -23,6 +23,7 @@
 from __future__ import annotations
 
 import argparse
+import contextlib
 import os
 import resource
 import subprocess
@@ -84,21 +85,22 @@ def bench_callback(quick: bool) -> None:
            "Python callback", "ratio"), rows)  # fmt: skip
 
 
-def _stepping(model: mujoco.MjModel, p, native: bool, threads: int, n: int) -> float:  # noqa: ANN001
-    """Steps per second of ``threads`` threads, each stepping its own MjData ``n`` times with the
-    force law installed (started together)."""
-    datas = [mujoco.MjData(model) for _ in range(threads)]
+def _stepping(model: mujoco.MjModel, p, kind: str, threads: int, n: int) -> float:  # noqa: ANN001
+    """Steps per second of ``threads`` threads, each stepping its own MjData ``n`` times (started
+    together) with the force law installed (``kind`` native or python) or none (bare)."""
     ids = compile_scene(p).ids
     barrier = threading.Barrier(threads + 1)
 
     def run(data: mujoco.MjData) -> None:
         set_release(model, data, ids, p)
-        with PassiveForces(data, ids.ball_body, ids.dof, law_for(p), native=native):
+        with contextlib.ExitStack() as stack:
+            if kind != "bare":
+                stack.enter_context(PassiveForces(data, ids.ball_body, ids.dof, law_for(p), native=kind == "native"))
             barrier.wait()
             for _ in range(n):
                 mujoco.mj_step(model, data)
 
-    workers = [threading.Thread(target=run, args=(d,)) for d in datas]
+    workers = [threading.Thread(target=run, args=(mujoco.MjData(model),)) for _ in range(threads)]
     for w in workers:
         w.start()
     barrier.wait()
@@ -111,20 +113,22 @@ def _stepping(model: mujoco.MjModel, p, native: bool, threads: int, n: int) -> f
 def bench_threads(quick: bool) -> None:
     from concurrent.futures import ProcessPoolExecutor, ThreadPoolExecutor
 
-    # bare stepping with the callback: what threads gain once the law holds no GIL
+    # bare stepping with the callback: what threads gain once the law holds no GIL; bare mj_step
+    # (which holds no GIL either) is the ceiling the machine allows now
     sp = load_pitch("fastball", ["scene=field", "sim.integrator=RK4", "model.spin_damping=1e-6"])
     model = compile_scene(sp).model
     model.opt.gravity[:] = 0  # keep the ball in the air for the whole run
     steps = 3000 if quick else 20000
-    rates = {(native, k): 0.0 for native in (True, False) for k in (1, 2)}
-    for _ in range(3):
+    kinds = {"native": "native callback", "python": "Python callback", "bare": "bare mj_step (the ceiling)"}
+    rates = {(kind, k): 0.0 for kind in kinds for k in (1, 2)}
+    for _ in range(3):  # interleaved: a busy neighbour slows all alike
         for key in rates:
             rates[key] = max(rates[key], _stepping(model, sp, key[0], key[1], steps))
-    table(f"MuJoCo path: steps per second stepping with the callback on threads (field, RK4, best of 3; "
+    table(f"MuJoCo path: steps per second stepping on threads (field, RK4, best of 3; "
           f"{os.cpu_count()} cores, load {load()})",
-          ("callback", "1 thread", "2 threads", "2 threads vs 1 (target >= 1.8x, native)"),
-          [("native" if native else "Python", f"{rates[native, 1]:,.0f}", f"{rates[native, 2]:,.0f}",
-            f"{rates[native, 2] / rates[native, 1]:.2f}x") for native in (True, False)])  # fmt: skip
+          ("stepping with", "1 thread", "2 threads", "2 threads vs 1 (target >= 1.8x, native)"),
+          [(label, f"{rates[kind, 1]:,.0f}", f"{rates[kind, 2]:,.0f}", f"{rates[kind, 2] / rates[kind, 1]:.2f}x")
+           for kind, label in kinds.items()])  # fmt: skip
 
     p = load_pitch("wild-wind", BENCH_PITCH)
     n = 60 if quick else 240

@@ -308,3 +308,38 @@ def test_the_compiled_law_is_cached_for_the_next_process_with_no_address_in_it(t
     assert runs[0]["hits"] == 0 and runs[1]["hits"] == 1  # compiled by the first, loaded by the second
     assert runs[0]["end"] == runs[1]["end"]
     assert list((tmp_path / "kernels").glob("passive_soccer_*.py"))
+
+
+def _progress_while_the_gil_is_held(native_on: bool, cap_ms: int) -> float:
+    """Seconds of simulated time another thread steps (one ``mj_step`` call of many steps, which
+    releases the GIL) while this thread holds the GIL in C calls that keep it (ctypes.PyDLL)."""
+    model = mujoco.MjModel.from_xml_string(FREE_BALL)
+    model.opt.integrator = mujoco.mjtIntegrator.mjINT_RK4
+    data = mujoco.MjData(model)
+    data.qvel[:6] = (30.0, -5.0, 2.0, 100.0, 50.0, -20.0)
+    hold = ctypes.PyDLL(None).usleep
+    with callback.PassiveForces(data, 1, 0, PaperLaw(0.05, 0.001, 1e-5), native=native_on):
+        stepper = threading.Thread(target=mujoco.mj_step, args=(model, data), kwargs={"nstep": 100_000})
+        stepper.start()
+        while data.time == 0.0 and stepper.is_alive():  # until it is inside mj_step
+            os.sched_yield()
+        interval = sys.getswitchinterval()
+        sys.setswitchinterval(100.0)  # this thread keeps the GIL between the calls below
+        try:
+            t0, waited = data.time, 0
+            while data.time < t0 + 0.02 and waited < cap_ms:  # 10 steps, or the cap
+                hold(1000)  # 1 ms with the GIL held
+                waited += 1
+            progress = data.time - t0
+        finally:
+            sys.setswitchinterval(interval)
+    stepper.join()  # its last steps without the law (taken out of the table above): quick
+    return progress
+
+
+def test_a_native_law_steps_on_while_another_thread_holds_the_gil():
+    """What lets threads step in parallel (benchmarks/run_all.py --only threads measures the gain):
+    MuJoCo runs the native law with no GIL, so a step never waits for Python; the Python law
+    waits for the GIL at every call, four times a step."""
+    assert _progress_while_the_gil_is_held(True, cap_ms=5000) >= 0.02
+    assert _progress_while_the_gil_is_held(False, cap_ms=300) < 0.005  # the Python law is stuck meanwhile
