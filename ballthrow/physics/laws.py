@@ -6,9 +6,9 @@ MuJoCo applies it) plus a linear spin-decay torque ``-torque_coefficient * omega
 the world frame, q = (qw, qx, qy, qz) the ball's attitude, the unit quaternion MuJoCo keeps for
 the free joint (body -> world). Only a law that declares ``uses_attitude = True`` (a seam's force)
 is given the attitude; every other law gets the identity, on every path, and the compiled engine
-does not integrate the attitude for it. The MuJoCo passive callback calls the kernel as Python
-four times per RK4 step; the ensemble engine compiles the very same function with numba for
-millions of balls. ``force(v, w, q)`` is the numpy face of the law, on one ball (shape (3,), q
+does not integrate the attitude for it. The MuJoCo passive callback calls the kernel four times
+per RK4 step, compiled with numba (:mod:`.native`; as Python with ``BALLTHROW_NATIVE_CALLBACK=0``,
+the reference); the ensemble engine compiles the very same function for millions of balls. ``force(v, w, q)`` is the numpy face of the law, on one ball (shape (3,), q
 (4,)) or many (shape (..., 3)); a test checks that the two agree.
 
 Adding a law is one module that defines a :class:`ForceLaw` subclass decorated with
