@@ -68,6 +68,7 @@ _JIT_FILE = Path(__file__).with_name("native_jit.py")
 _BIND = re.compile(r"^def _force\(.*?# BIND-END\n", re.M | re.S)
 _lock = threading.Lock()
 _laws: dict[tuple[type, str], int | str] = {}  # (law class, digest) -> apply's address, or why not
+_known: dict[type, tuple[tuple, int | str]] = {}  # law class -> (its files' stamps, _laws' entry)
 _warned: set[type] = set()
 
 
@@ -166,6 +167,10 @@ def compiled_for(law: type[ForceLaw] | ForceLaw) -> int | str:
     """The address of the law's compiled apply function (compiled, or loaded from the cache), or
     a one-line reason why it runs as Python instead (warned about once per law)."""
     cls = law if isinstance(law, type) else type(law)
+    stamps = _stamps(cls)
+    known = _known.get(cls)
+    if known is not None and known[0] == stamps:  # no source file changed since: no need to hash them
+        return known[1] if isinstance(known[1], int) else _fallback(cls, known[1])
     try:
         source = source_for(cls)
         key = (cls, _digest(cls, source))
@@ -179,7 +184,18 @@ def compiled_for(law: type[ForceLaw] | ForceLaw) -> int | str:
                 first = str(e).strip().splitlines()[0] if str(e).strip() else ""
                 _laws[key] = f"numba could not compile it ({e.__class__.__name__}: {first})"
         out = _laws[key]
+        if stamps is not None:
+            _known[cls] = (stamps, out)
     return out if isinstance(out, int) else _fallback(cls, out)
+
+
+def _stamps(cls: type[ForceLaw]) -> tuple | None:
+    """The files a law's compiled code comes from, as (path, mtime, size): None if one has no file."""
+    try:
+        paths = [_TEMPLATE_FILE, Path(__file__), _JIT_FILE, *(Path(m.__file__) for m in cls.source_modules())]
+        return tuple((str(p), (st := p.stat()).st_mtime_ns, st.st_size) for p in paths)
+    except (OSError, TypeError, AttributeError):
+        return None
 
 
 def _fallback(cls: type, reason: str) -> str:
