@@ -217,7 +217,12 @@ class PassiveForces:
         with _lock:
             if self._key in _handlers:
                 raise RuntimeError("this MjData already has a force law installed")
-            _install(self.native)
+            try:
+                _install(self.native)
+            except Exception as e:  # noqa: BLE001 - no native dispatcher in this process: the law runs as Python
+                self._block = self._b = None
+                self.why_python = native_.fallback(self.law, f"the dispatcher did not compile ({e.__class__.__name__}: {e})")
+                _install(False)
             if self.native:
                 self._slot = native_.claim(self._key, self._function, self._block.ctypes.data)
             elif _installed == ["native"]:

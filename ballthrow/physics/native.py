@@ -189,6 +189,11 @@ def compiled_for(law: type[ForceLaw] | ForceLaw) -> int | str:
     return out if isinstance(out, int) else _fallback(cls, out)
 
 
+def fallback(law: ForceLaw, reason: str) -> str:
+    """Warn (once per law) that ``law`` runs as Python for ``reason``; the reason."""
+    return _fallback(type(law), reason)
+
+
 def _stamps(cls: type[ForceLaw]) -> tuple | None:
     """The files a law's compiled code comes from, as (path, mtime, size): None if one has no file."""
     try:

@@ -14,7 +14,14 @@ from llvmlite import ir
 from numba import types
 from numba.extending import intrinsic
 
-from .native import SLOT, TABLE, TABLE_LENGTH, TABLE_SYMBOL
+from . import native
+from .native import TABLE, TABLE_SYMBOL
+
+# the table's layout as the dispatcher's cached code has it (numba keys that cache on this file
+# alone): a count, then slots of this many words; no capacity is compiled in
+SLOT = 3
+if native.SLOT != SLOT:
+    raise RuntimeError(f"native.SLOT is {native.SLOT}, the dispatcher's is {SLOT}: change both")
 
 # the dispatcher's machine code names the table by this symbol, resolved when it is linked (or
 # loaded from numba's cache) in this process: no address is written into the cache
@@ -71,9 +78,11 @@ def call_apply(typingctx, function, m, d, block):  # noqa: ANN001, ANN201
 
 
 def _dispatch(m, d):  # noqa: ANN001, ANN202 - compiled as mjcb_passive
-    table = numba.carray(pointer(_table_address()), TABLE_LENGTH, dtype=np.int64)
+    start = pointer(_table_address())
+    n = numba.carray(start, 1, dtype=np.int64)[0]
+    table = numba.carray(start, 1 + SLOT * n, dtype=np.int64)
     key = address(d)
-    for i in range(table[0]):
+    for i in range(n):
         j = 1 + SLOT * i
         if table[j] == key:
             call_apply(table[j + 1], m, d, pointer(table[j + 2]))
