@@ -85,9 +85,10 @@ def bench_callback(quick: bool) -> None:
            "Python callback", "ratio"), rows)  # fmt: skip
 
 
-def _stepping(model: mujoco.MjModel, p, kind: str, threads: int, n: int) -> float:  # noqa: ANN001
+def _stepping(model: mujoco.MjModel, p, kind: str, threads: int, n: int, chunk: int = 1) -> float:  # noqa: ANN001
     """Steps per second of ``threads`` threads, each stepping its own MjData ``n`` times (started
-    together) with the force law installed (``kind`` native or python) or none (bare)."""
+    together; ``chunk`` steps per mj_step call) with the force law installed (``kind`` native or
+    python) or none (bare)."""
     ids = compile_scene(p).ids
     barrier = threading.Barrier(threads + 1)
 
@@ -97,8 +98,8 @@ def _stepping(model: mujoco.MjModel, p, kind: str, threads: int, n: int) -> floa
             if kind != "bare":
                 stack.enter_context(PassiveForces(data, ids.ball_body, ids.dof, law_for(p), native=kind == "native"))
             barrier.wait()
-            for _ in range(n):
-                mujoco.mj_step(model, data)
+            for _ in range(n // chunk):
+                mujoco.mj_step(model, data, nstep=chunk)
 
     workers = [threading.Thread(target=run, args=(mujoco.MjData(model),)) for _ in range(threads)]
     for w in workers:
@@ -114,21 +115,24 @@ def bench_threads(quick: bool) -> None:
     from concurrent.futures import ProcessPoolExecutor, ThreadPoolExecutor
 
     # bare stepping with the callback: what threads gain once the law holds no GIL; bare mj_step
-    # (which holds no GIL either) is the ceiling the machine allows now
+    # (which holds no GIL either) is the ceiling the machine allows now. One step per call, the
+    # Python loop holds the GIL between the steps (8% of a step, measured loaded); 100 steps per call, only
+    # the law can
     sp = load_pitch("fastball", ["scene=field", "sim.integrator=RK4", "model.spin_damping=1e-6"])
     model = compile_scene(sp).model
     model.opt.gravity[:] = 0  # keep the ball in the air for the whole run
     steps = 3000 if quick else 20000
-    kinds = {"native": "native callback", "python": "Python callback", "bare": "bare mj_step (the ceiling)"}
-    rates = {(kind, k): 0.0 for kind in kinds for k in (1, 2)}
+    labels = {"native": "native callback", "python": "Python callback", "bare": "bare mj_step (the ceiling)"}
+    runs = [("native", 1), ("native", 100), ("python", 1), ("python", 100), ("bare", 1), ("bare", 100)]
+    rates = {(kind, chunk, k): 0.0 for kind, chunk in runs for k in (1, 2)}
     for _ in range(3):  # interleaved: a busy neighbour slows all alike
-        for key in rates:
-            rates[key] = max(rates[key], _stepping(model, sp, key[0], key[1], steps))
+        for kind, chunk, k in rates:
+            rates[kind, chunk, k] = max(rates[kind, chunk, k], _stepping(model, sp, kind, k, steps, chunk))
     table(f"MuJoCo path: steps per second stepping on threads (field, RK4, best of 3; "
           f"{os.cpu_count()} cores, load {load()})",
-          ("stepping with", "1 thread", "2 threads", "2 threads vs 1 (target >= 1.8x, native)"),
-          [(label, f"{rates[kind, 1]:,.0f}", f"{rates[kind, 2]:,.0f}", f"{rates[kind, 2] / rates[kind, 1]:.2f}x")
-           for kind, label in kinds.items()])  # fmt: skip
+          ("stepping with", "steps per mj_step call", "1 thread", "2 threads", "2 threads vs 1 (target >= 1.8x, native)"),
+          [(labels[kind], chunk, f"{rates[kind, chunk, 1]:,.0f}", f"{rates[kind, chunk, 2]:,.0f}",
+            f"{rates[kind, chunk, 2] / rates[kind, chunk, 1]:.2f}x") for kind, chunk in runs])  # fmt: skip
 
     p = load_pitch("wild-wind", BENCH_PITCH)
     n = 60 if quick else 240
