@@ -10,11 +10,13 @@ answers at once, and a pitch sent meanwhile waits in the queue for the first war
 from __future__ import annotations
 
 import asyncio
+import contextlib
 import multiprocessing
 import os
+import signal
 import threading
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
 from concurrent.futures import Executor, ProcessPoolExecutor
 from typing import Any, TypeVar
 
@@ -53,6 +55,24 @@ def _start_worker(warm: bool) -> None:
     threading.Thread(target=_exit_when_orphaned, args=(os.getppid(),), daemon=True).start()
     if warm:
         _warm_up()
+
+
+@contextlib.contextmanager
+def _children_ignore_sigint() -> Iterator[None]:
+    """Processes spawned inside start with SIGINT ignored. A spawned worker imports for seconds
+    before its initializer (:func:`_start_worker`) runs; a Ctrl-C to the terminal's group in that
+    time would print its KeyboardInterrupt traceback. An ignored signal stays ignored across exec,
+    and Python installs its KeyboardInterrupt handler only where SIGINT is at its default, so the
+    worker never raises it; the parent, whose handler comes back at once (a fork and an exec per
+    worker later), handles the shutdown. Outside the main thread signals cannot be changed: as before."""
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    old = signal.signal(signal.SIGINT, signal.SIG_IGN)
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGINT, old)
 
 
 def default_workers() -> int:
@@ -100,7 +120,9 @@ class PhysicsPool:
                 if progress is not None:
                     progress(warm, self.workers, time.perf_counter() - t0)
 
-            for f in [self._executor.submit(os.getpid) for _ in range(self.workers)]:
+            with _children_ignore_sigint():  # each submit spawns one worker (none is idle yet)
+                futures = [self._executor.submit(os.getpid) for _ in range(self.workers)]
+            for f in futures:
                 f.add_done_callback(done)
             if wait:
                 self._all_warm.wait()
@@ -123,5 +145,8 @@ class PhysicsPool:
 
     def close(self) -> None:
         if self._executor is not None and self._given is None:
+            if not self._all_warm.is_set():  # stopped while warming: no need to wait out the compiling
+                for proc in list(getattr(self._executor, "_processes", {}).values()):
+                    proc.terminate()  # SIGTERM: a worker just ends (ballthrow.workers)
             self._executor.shutdown(wait=True, cancel_futures=True)
         self._executor = None
