@@ -167,6 +167,7 @@ def play(shot: Shot, level: str, seed: np.random.SeedSequence) -> dict[str, Any]
                   "topspin_rps": shot.topspin, "sidespin_rps": shot.sidespin},
         "struck": {"x_m": struck.aim_x, "z_m": struck.aim_z, "speed_kmh": struck.speed * MPS_TO_KMH,
                    "topspin_rps": struck.topspin, "sidespin_rps": struck.sidespin},
+        "miss": miss(shot, struck, None if crossing is None else (crossing["x"], crossing["z"])),
         "speed_kmh": struck.speed * MPS_TO_KMH,
         "release": list(k.pitch.release.position) if k.pitch else [0.0, geo.PENALTY_MARK, 0.11],
         "events": [{"kind": e["kind"], "t": e["t"], "position": e["position"]} for e in k.events],
@@ -176,3 +177,39 @@ def play(shot: Shot, level: str, seed: np.random.SeedSequence) -> dict[str, Any]
         out["keeper"]["dive"] = lv.keeper
         out["keeper"]["start_t"] = lv.reaction_time
     return out
+
+
+# what moved the ball off its aim point: the kick's scatter (the direction error, a shift of the
+# aim point; its speed and spin errors the aim solver absorbs), then the flight (the knuckling
+# side force, and the solver's residual)
+MISS_NAMES = {"scatter": "kick scatter", "flight": "knuckle in flight"}
+ON_TARGET_M = 0.1  # a crossing this close to the aim point is on target: no reason is named
+
+
+def _panel(x: float, z: float) -> str | None:
+    i = int(geo.panel_index(x, z))
+    return geo.PANELS[i] if i >= 0 else None
+
+
+def miss(shot: Shot, struck: Shot, crossing: tuple[float, float] | None) -> dict[str, Any]:
+    """Why the ball crossed the goal line where it did rather than at the aim point: the shift (m)
+    of each random term, adding up exactly to the crossing minus the aim point. With no crossing
+    (saved, or short) only the scatter is known: where the kick was struck at."""
+    aim, at = (shot.aim_x, shot.aim_z), (struck.aim_x, struck.aim_z)
+    terms = {"scatter": [at[0] - aim[0], at[1] - aim[1]]}
+    if crossing is not None:
+        terms["flight"] = [crossing[0] - at[0], crossing[1] - at[1]]
+    end = crossing if crossing is not None else at
+    off = [end[0] - aim[0], end[1] - aim[1]]
+    on_target = math.hypot(*off) < ON_TARGET_M
+    main = None if on_target else max(terms, key=lambda k: math.hypot(*terms[k]))
+    aimed, landed = _panel(*aim), _panel(*end)
+    dx, dz = off
+    parts = [f"{abs(dz):.2f} m {'high' if dz > 0 else 'low'}" if abs(dz) >= 0.005 else "",
+             f"{abs(dx):.2f} m {'left' if dx > 0 else 'right'}" if abs(dx) >= 0.005 else ""]  # fmt: skip
+    how = ", ".join(p for p in parts if p) or "dead on"
+    verb = "landed" if crossing is not None else "struck at"
+    name = lambda p: (p or "outside the goal").replace("-", " ")  # noqa: E731
+    summary = f"aimed {name(aimed)}, {verb} {name(landed)}: " + (f"on target ({how})" if main is None else f"{how} ({MISS_NAMES[main]})")
+    return {"aim_m": list(aim), "crossing_m": None if crossing is None else list(crossing), "off_m": off,
+            "terms_m": terms, "main": main, "aimed_panel": aimed, "landed_panel": landed, "summary": summary}  # fmt: skip

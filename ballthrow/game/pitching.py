@@ -24,6 +24,7 @@ from ..scene.assemble import Scene, compile_scene
 from ..throw import throw
 from ..units import INCH, MPS_TO_MPH, RADS_TO_RPM
 from . import aim
+from . import board as board_layout
 from .difficulty import difficulty
 
 PRESETS = ("four-seam", "sinker", "curveball", "slider", "changeup")
@@ -127,8 +128,8 @@ def play(choice: Choice, level: str, seed: np.random.SeedSequence) -> dict[str, 
     diff = difficulty(level)
     solved = aim.solve(base_pitch(choice), choice.aim_x, choice.aim_z)
     scatter_seed, gust_seed = seed.spawn(2)
-    pitch = scattered(solved.pitch, rng_for(scatter_seed), diff.scatter)
-    pitch = pitch.replace(model=dataclasses.replace(pitch.model, noise=diff.gusts))
+    drawn = scattered(solved.pitch, rng_for(scatter_seed), diff.scatter)
+    pitch = drawn.replace(model=dataclasses.replace(drawn.model, noise=diff.gusts))
     thrown = throw(pitch, gust_seed, judges=JUDGES, scene=_scene(pitch))
     traj = thrown.trajectory
     board = thrown.verdicts["strike_board"]
@@ -147,6 +148,7 @@ def play(choice: Choice, level: str, seed: np.random.SeedSequence) -> dict[str, 
         "spin_rpm": float(np.linalg.norm(pitch.release.spin)) * RADS_TO_RPM,
         "release": list(pitch.release.position),
         "events": [{"kind": e.kind, "t": e.t, "position": list(e.position)} for e in traj.events],
+        "miss": miss(choice, solved.pitch, drawn, None if plate is None else (plate.x, plate.z)),
         "aim": {
             "x_in": choice.aim_x / INCH,
             "z_in": choice.aim_z / INCH,
@@ -155,3 +157,64 @@ def play(choice: Choice, level: str, seed: np.random.SeedSequence) -> dict[str, 
             "converged": solved.converged,
         },
     }
+
+
+# what moved the ball off its aim point, in the order the pitch meets them: the aim solver's
+# residual, the release scatter (where and how the hand let go), the spin's scatter, the gusts
+MISS_TERMS = ("aim", "release", "spin", "gust")
+MISS_NAMES = {"aim": "the aim solver", "release": "release scatter", "spin": "spin scatter", "gust": "gust"}
+ON_TARGET_IN = 1.0  # a crossing this close to the aim point is on target: no reason is named
+
+
+def miss(
+    choice: Choice, solved: Pitch, drawn: Pitch, crossing: tuple[float, float] | None
+) -> dict[str, Any] | None:
+    """Why the ball crossed the board where it did rather than at the aim point: the shift (in)
+    from each random term, telescoping exactly to the crossing minus the aim point. Each term is
+    the change of the crossing when it is added to the ones before (``aim.engine_crossing``, the
+    noiseless engine, 1e-9 m from the MuJoCo path): the solved pitch, then the drawn release
+    position and velocity with the solved spin, then the drawn spin, then the gusts (the throw's
+    own crossing). None if the ball never crossed the board's plane."""
+    if crossing is None:
+        return None
+    release = solved.replace(release=solved.release.explicit(position=drawn.release.position,
+                                                             velocity=drawn.release.velocity))  # fmt: skip
+    steps = [(choice.aim_x, choice.aim_z), aim.engine_crossing(solved), aim.engine_crossing(release),
+             aim.engine_crossing(drawn), crossing]  # fmt: skip
+    if any(c is None for c in steps):  # a noiseless stage that never crosses: say only the total
+        steps = [steps[0], *([None] * 3), crossing]
+    terms = {}
+    for name, a, b in zip(MISS_TERMS, steps[:-1], steps[1:], strict=True):
+        if a is not None and b is not None:
+            terms[name] = [(b[0] - a[0]) / INCH, (b[1] - a[1]) / INCH]
+    off = [(crossing[0] - choice.aim_x) / INCH, (crossing[1] - choice.aim_z) / INCH]
+    zone = solved.zone
+    aimed = board_layout.panel_at(choice.aim_x, choice.aim_z, zone.bottom, zone.top)
+    landed = board_layout.panel_at(*crossing, zone.bottom, zone.top)
+    main = max(terms, key=lambda k: math.hypot(*terms[k])) if terms else None
+    on_target = math.hypot(*off) < ON_TARGET_IN
+    return {
+        "aim_in": [choice.aim_x / INCH, choice.aim_z / INCH],
+        "crossing_in": [crossing[0] / INCH, crossing[1] / INCH],
+        "off_in": off,
+        "terms_in": terms,
+        "main": None if on_target else main,
+        "aimed_panel": aimed,
+        "landed_panel": landed,
+        "summary": miss_summary(aimed, landed, off, None if on_target else main),
+    }
+
+
+def miss_summary(aimed: int | None, landed: int | None, off: list[float], main: str | None) -> str:
+    """The call spelled out, e.g. "aimed 5, landed 3: 4.1 in high, 6.0 in right (gust)"; left and right as the catcher sees
+    the board (1 2 3 from his left), as its panels are numbered."""
+    def where(n: int | None) -> str:
+        return f"{n}" if n is not None else "off the board"
+
+    dx, dz = off
+    parts = [f"{abs(dz):.1f} in {'high' if dz > 0 else 'low'}" if abs(dz) >= 0.05 else "",
+             f"{abs(dx):.1f} in {'right' if dx > 0 else 'left'}" if abs(dx) >= 0.05 else ""]  # fmt: skip
+    how = ", ".join(p for p in parts if p) or "dead on"
+    if main is None:
+        return f"aimed {where(aimed)}, landed {where(landed)}: on target ({how})"
+    return f"aimed {where(aimed)}, landed {where(landed)}: {how} ({MISS_NAMES[main]})"
