@@ -11,13 +11,19 @@ const TEMPO = Math.max(0.25, Math.min(20, Number(params.get("tempo")) || 1)); //
 let LOW = false; // no shadows or antialiasing: asked (?quality=low), or a software renderer (page.js)
 const PLATE_FRONT_Y = 17 * 0.0254;
 const IN = 0.0254;
+const BALL_R = 1.45 * IN;
+const SLOW = 0.2; // the replay's speed: a fifth of real time
+const REPLAY_LEAD = 0.3; // s of flight the replay shows before the crossing
+const REPLAY_HOLD = 1.4; // s the replay holds the ball at the crossing
+const REPLAY_MIN_FRAMES = 3; // frames of the ball coming in, however slow the machine
+const SHAKE_MS = 280, SHAKE_M = 0.035; // a hit panel's camera shake: how long, how far (at the start)
 
 const state = {
   config: null, game: null, busy: false, finished: false, camera: "broadcast",
   trail: localStorage.getItem("ballthrow.trail") !== "0",
   aim: { x: 0, z: 30 }, preset: "four-seam", unit: "mph", pitched: 0,
 };
-const api = window.ballthrow = { state, responses: [], errors: [], flights: [], ready: false };
+const api = window.ballthrow = { state, responses: [], errors: [], flights: [], ready: false, calls: [], replays: [] };
 
 let toggleTrail = () => {}, toggleMute = () => {}; // the toolbar's, once wireGame has run
 const showError = errorBanner(api, 5000);
@@ -30,6 +36,7 @@ const scene = new THREE.Scene();
 const camera = new THREE.PerspectiveCamera(30, 1, 0.2, 4000);
 camera.up.set(0, 0, 1);
 let field = null, pitcher = null, anim = null, ball = null, trail = null, aimMarker = null, cams = {};
+let crossMarker = null, missLine = null, shake = null, replay = null;
 const panels = {}; // number -> {mesh, frame, falling}
 let figureOffset = new THREE.Vector3();
 
@@ -113,6 +120,24 @@ async function loadScene() {
   aimMarker.rotation.x = Math.PI / 2;
   aimMarker.renderOrder = 10;
   scene.add(aimMarker);
+  // where the last pitch crossed the board: a ring the ball's size, and a line from the aim point
+  crossMarker = new THREE.Mesh(new THREE.RingGeometry(BALL_R * 0.8, BALL_R * 1.25, 32), new THREE.MeshBasicMaterial({ color: 0x36e0ff, transparent: true, opacity: 0.95, side: THREE.DoubleSide, depthTest: false }));
+  crossMarker.rotation.x = Math.PI / 2;
+  crossMarker.renderOrder = 11; crossMarker.visible = false;
+  scene.add(crossMarker);
+  missLine = new THREE.Line(new THREE.BufferGeometry().setFromPoints([new THREE.Vector3(), new THREE.Vector3()]),
+    new THREE.LineBasicMaterial({ color: 0x36e0ff, transparent: true, opacity: 0.8, depthTest: false }));
+  missLine.renderOrder = 11; missLine.visible = false;
+  scene.add(missLine);
+  // the batter: a shaded, see-through figure, not a flat black cut-out over the catcher's view
+  for (const [name, mesh] of Object.entries(field.byName)) {
+    if (!name.startsWith("silhouette/")) continue;
+    mesh.material = new THREE.MeshStandardMaterial({ color: 0x3a4a6e, roughness: 0.8, transparent: true, opacity: 0.38, depthWrite: false });
+    mesh.castShadow = false;
+  }
+  // the side view framed on the flight, the plate in the open middle of the screen (the model's
+  // own side camera put it at the left edge, under the statistics box)
+  cams.side = { ...cams.side, look: { pos: [10.5, 10.5, 1.6], target: [0, 6.2, 0.9], fovy: 50 } };
   setCamera(state.camera);
   resize();
 }
@@ -120,7 +145,8 @@ async function loadScene() {
 function setCamera(name) {
   if (!cams[name]) return;
   state.camera = name;
-  applyCamera(camera, cams[name]);
+  if (cams[name].look) lookFrom(cams[name].look);
+  else applyCamera(camera, cams[name]);
   if (pitcher) pitcher.root.visible = name !== "pitcher"; // his view is over his shoulder: he is not in it
   document.querySelectorAll("[data-cam]").forEach((b) => b.classList.toggle("on", b.dataset.cam === name));
 }
@@ -131,6 +157,22 @@ function placeFigure(release) {
   figureOffset.z = Math.max(-0.12, Math.min(0.12, figureOffset.z)); // keep his feet on the mound
   pitcher.root.position.copy(figureOffset);
 }
+
+function lookFrom({ pos, target, fovy }) { // a camera of the page's own: from pos, at target, z up
+  camera.position.set(...pos);
+  camera.up.set(0, 0, 1);
+  camera.lookAt(...target);
+  camera.fov = fovy;
+  camera.updateProjectionMatrix();
+}
+
+// a world point's place on the screen (CSS px from the page's top left), for tests and the layout
+const _p = new THREE.Vector3();
+api.project = ([x, y, z]) => {
+  camera.updateMatrixWorld(); _p.set(x, y, z).project(camera);
+  const r = renderer.domElement.getBoundingClientRect();
+  return [r.left + (_p.x + 1) / 2 * r.width, r.top + (1 - _p.y) / 2 * r.height, _p.z < 1];
+};
 
 const _v = new THREE.Vector3();
 function ballInHand() {
@@ -183,8 +225,11 @@ function throwPitch() {
   if (!state.game || state.busy || state.finished || !anim) return;
   const body = currentChoice();
   if (!body) return; // the field says why; nothing is sent
+  endReplay();
   state.busy = true;
   $("throw").disabled = true;
+  $("replay").disabled = true;
+  crossMarker.visible = missLine.visible = false;
   body.pitch_number = state.pitched + 1; // asked again after a lost answer, the server answers the same pitch
   const started = performance.now();
   play = { t0: started, phase: "windup", response: null, i: 0, events: [], crossed: false };
@@ -208,10 +253,26 @@ function frame(now) {
   if (!field) return;
   if (play && play.phase === "flight") play.flightFrames = (play.flightFrames || 0) + 1;
   if (play) step(now);
+  else if (replay) replayStep(now);
   animatePanels(now);
   if (aimMarker) aimMarker.position.set(state.aim.x * IN, PLATE_FRONT_Y - 0.025, state.aim.z * IN);
-  if (aimMarker) aimMarker.visible = !play || play.phase === "windup";
+  if (aimMarker) aimMarker.visible = !play || play.phase === "windup" || play.phase === "done";
+  const shaken = shakeCamera(now);
   renderer.render(scene, camera);
+  if (shaken) camera.position.sub(shaken);
+}
+
+// a small shake of the camera when a panel is hit: an offset decaying over SHAKE_MS, drawn in
+// whatever frames come (one or two on a slow machine, it costs nothing)
+const _shake = new THREE.Vector3();
+function shakeCamera(now) {
+  if (!shake) return null;
+  const s = (now - shake.t0) / (SHAKE_MS / Math.min(TEMPO, 4));
+  if (s >= 1) { shake = null; return null; }
+  const a = SHAKE_M * (1 - s) * (1 - s);
+  _shake.set(Math.sin(now * 0.09) * a, 0, Math.cos(now * 0.071) * a * 0.7);
+  camera.position.add(_shake);
+  return _shake;
 }
 
 function step(now) {
@@ -238,18 +299,20 @@ function step(now) {
     placeBall(ball, tr, i, s);
     if (state.trail) trail.show(tr, i, ball.position);
     while (play.events.length && play.events[0] <= tf) { play.events.shift(); sound.thud(); }
-    if (!play.crossed && ball.position.y < PLATE_FRONT_Y) {
+    const crossed = !play.crossed && r.plate_x_in !== null && ball.position.y < PLATE_FRONT_Y;
+    if (crossed || tf >= end) {
+      // the call is shown with the ball where it crossed the board, not where the frame caught
+      // it (past the board, nearer the catcher's camera: drawn over a lower panel than the one called)
       play.crossed = true;
-      sound.pop();
+      if (r.plate_x_in !== null) ballAtCrossing(r);
+      if (crossed) sound.pop();
       setTimeout(() => sound.umpire(r.call), 180 / TEMPO);
       setPanels(r.panels, true);
+      hitJuice(r);
       showCall(r);
-    }
-    if (tf >= end) {
       play.phase = "done";
       play.td = now;
       api.flights.push({ ms: now - play.tf, frames: play.flightFrames || 0, latency_ms: play.latency });
-      if (!play.crossed) { play.crossed = true; showCall(r); setPanels(r.panels, true); sound.umpire(r.call); }
       updateHud(r);
     }
   } else if (play.phase === "done" && (now - play.td) / 1000 * TEMPO > 1.1) {
@@ -260,17 +323,105 @@ function step(now) {
     play = null;
     state.busy = false;
     $("throw").disabled = state.finished;
+    $("replay").disabled = false;
     if (r2.finished) showEnd(r2);
   }
 }
 
-function showCall(r) {
+function crossingPoint(r) { return [r.plate_x_in * IN, PLATE_FRONT_Y, r.plate_z_in * IN]; }
+
+function ballAtCrossing(r) { // the ball, the crossing ring and the line from the aim point, on the board
+  const c = crossingPoint(r);
+  ball.position.set(...c);
+  crossMarker.position.set(c[0], c[1] + 0.03, c[2]); crossMarker.visible = true; // on the pitcher's side of the board
+  const aimAt = r.miss ? [r.miss.aim_in[0] * IN, c[1] + 0.03, r.miss.aim_in[1] * IN] : c;
+  missLine.geometry.setFromPoints([new THREE.Vector3(...aimAt), new THREE.Vector3(c[0], c[1] + 0.03, c[2])]);
+  missLine.visible = true;
+}
+
+function hitJuice(r) { // a panel knocked out: the camera shakes; a strike: the crowd swells
+  if (r.panel) shake = { t0: performance.now() };
+  if (r.call === "strike") sound.crowd(r.panel ? 1 : 0.5);
+}
+
+// ---------------------------------------------------------------- the replay
+// The last pitch again at a fifth of its speed, from a camera beside the board that sees it cross
+// (behind the plate, on the side away from the batter), on the trajectory the server sent: the
+// last REPLAY_LEAD s of the flight, the panel it knocked out falling again, then the ball held at
+// the crossing with the call spelled out. document.body.dataset.replay: "replaying", then "done".
+function startReplay() {
+  const r = api.responses[api.responses.length - 1];
+  if (!r || play || !field || r.plate_x_in === null) return;
+  endReplay();
+  const tr = r.trajectory, y = tr.y;
+  let k = y.findIndex((v) => v < PLATE_FRONT_Y);
+  if (k < 1) k = y.length - 1;
+  const s = (y[k - 1] - PLATE_FRONT_Y) / Math.max(1e-9, y[k - 1] - y[k]);
+  const tc = tr.t[k - 1] + s * (tr.t[k] - tr.t[k - 1]);
+  const c = crossingPoint(r);
+  replay = { r, tc, t0: performance.now(), from: Math.max(0, tc - REPLAY_LEAD), i: 0, crossed: false, frames: 0, held: 0 };
+  const knocked = r.panel ? [...r.panels, r.panel] : r.panels;
+  setPanels(knocked, false);
+  crossMarker.visible = missLine.visible = false;
+  ball.visible = true;
+  trail.clear();
+  lookFrom({ pos: [c[0] - 1.1, PLATE_FRONT_Y - 2.3, 1.05], target: [c[0] * 0.5, PLATE_FRONT_Y + 1.2, c[2]], fovy: 42 });
+  if (pitcher) pitcher.root.visible = false;
+  document.body.dataset.replay = "replaying";
+  $("replay").classList.add("on");
+  const b = $("banner"); b.className = "replay show"; b.innerHTML = `<span class="tag">replay</span><small>${r.miss ? r.miss.summary : ""}</small>`;
+}
+
+function replayStep(now) {
+  const R = replay, r = R.r, tr = r.trajectory;
+  R.frames++;
+  // a fifth of real time, but never more than a third of the lead a frame: a slow machine (a
+  // frame a second or two) still shows the ball coming in before it crosses
+  const dt = Math.min((now - (R.last ?? R.t0)) / 1000 * TEMPO * SLOW, REPLAY_LEAD / REPLAY_MIN_FRAMES);
+  R.last = now;
+  const t = R.t = (R.t ?? R.from) + dt;
+  if (!R.crossed) {
+    const [i, s] = sampleIndex(tr.t, Math.min(t, R.tc), R);
+    placeBall(ball, tr, i, s);
+    if (state.trail) trail.show(tr, i, ball.position);
+    if (t >= R.tc) {
+      R.crossed = true; R.tHold = now;
+      ballAtCrossing(r);
+      setPanels(r.panels, true);
+      if (r.panel) shake = { t0: now };
+      showCall(r, "replay");
+    }
+  } else if ((now - R.tHold) / 1000 * TEMPO > REPLAY_HOLD && ++R.held > 1) { // held a while, and drawn
+    api.replays.push({ pitch: r.pitch_number, frames: R.frames, ball: ball.position.toArray(), crossing: crossingPoint(r) });
+    endReplay("done");
+  }
+}
+
+function endReplay(how = null) {
+  if (!replay) return;
+  replay = null;
+  document.body.dataset.replay = how || "stopped";
+  $("replay").classList.remove("on");
+  $("banner").classList.remove("show");
+  setCamera(state.camera);
+  for (const p of Object.values(panels)) if (p.fall) { p.fall.t0 = -1e9; } // finish any fall at once
+  setPanels(state.standing || [], false);
+  ball.visible = false; // the ring stays on the board where it crossed
+  if (pitcher) pitcher.root.visible = state.camera !== "pitcher";
+}
+
+function showCall(r, how = "live") {
   const b = $("banner");
   b.className = r.call;
   const where = r.panel ? `panel ${r.panel} out!` : r.call === "strike" ? "through an empty slot" : (r.bounced ? "in the dirt" : "outside");
   const lines = r.new_lines && r.new_lines.length ? ` · ${r.new_lines.length} line${r.new_lines.length > 1 ? "s" : ""}!` : "";
-  b.innerHTML = `${r.call.toUpperCase()}<small>${where}${lines} · ${speedText(r.speed_mph)} · +${r.points}</small>`;
+  const why = r.miss ? `<small class="why">${r.miss.summary}</small>` : "";
+  b.innerHTML = `${how === "replay" ? '<span class="tag">replay</span>' : ""}${r.call.toUpperCase()}<small>${where}${lines} · ${speedText(r.speed_mph)} · +${r.points}</small>${why}`;
   b.classList.add("show");
+  $("call-detail").textContent = r.miss ? r.miss.summary : "";
+  $("call-detail").dataset.call = r.call;
+  api.calls.push({ how, pitch: r.pitch_number, panel: r.panel, call: r.call, text: b.textContent, ball: ball.position.toArray(),
+    ballOnScreen: api.project(ball.position.toArray()) });
 }
 
 // ---------------------------------------------------------------- HUD
@@ -329,15 +480,32 @@ function drawZoneChart(locs) {
   const P = zoneProjector(c, 6, [7, 7]);
   drawBoardOutline(g, P);
   c.dataset.count = String(locs.filter((l) => l[0] !== null).length);
+  // each pitch a small dot where it crossed; its number in a disc of its own, moved off the dot
+  // (a short leader line) where it would cover another pitch's number
+  const placed = [], R = LABEL_R;
   locs.forEach(([x, z, call], i) => {
     if (x === null) return;
     const [px, pz] = P.toPx(x, z);
-    g.beginPath(); g.arc(px, pz, Math.max(3, 1.45 * P.s), 0, 2 * Math.PI);
-    g.fillStyle = call === "strike" ? "rgba(255,200,61,0.9)" : "rgba(120,180,255,0.9)"; g.fill();
+    let at = [px, pz];
+    for (const [dx, dz] of LABEL_SPOTS) {
+      const q = [Math.max(R, Math.min(c.width - R, px + dx)), Math.max(R, Math.min(c.height - R, pz + dz))];
+      if (placed.every((o) => Math.hypot(o[0] - q[0], o[1] - q[1]) >= 2 * R)) { at = q; break; }
+    }
+    placed.push(at);
+    const color = call === "strike" ? "rgba(255,200,61,0.95)" : "rgba(120,180,255,0.95)";
+    if (at[0] !== px || at[1] !== pz) { g.strokeStyle = color; g.lineWidth = 1; g.beginPath(); g.moveTo(px, pz); g.lineTo(at[0], at[1]); g.stroke(); }
+    g.beginPath(); g.arc(px, pz, 2, 0, 2 * Math.PI); g.fillStyle = color; g.fill();
+    g.beginPath(); g.arc(at[0], at[1], R - 0.5, 0, 2 * Math.PI); g.fill();
     g.fillStyle = "#0b1429"; g.font = "bold 9px sans-serif"; g.textAlign = "center"; g.textBaseline = "middle";
-    g.fillText(String(i + 1), px, pz + 0.5);
+    g.fillText(String(i + 1), at[0], at[1] + 0.5);
   });
+  c.dataset.labels = JSON.stringify(placed.map((q) => q.map((v) => Math.round(v * 10) / 10)));
 }
+
+const LABEL_R = 6; // px: a number's disc
+const LABEL_SPOTS = [[0, 0], ...[1, 2, 3, 4].flatMap((ring) => Array.from({ length: 8 * ring }, (_, k) => {
+  const a = (k / (8 * ring)) * 2 * Math.PI; return [Math.cos(a) * 2 * LABEL_R * ring, Math.sin(a) * 2 * LABEL_R * ring];
+}))];
 
 function drawAim() {
   const c = $("aim"), g = c.getContext("2d");
@@ -355,6 +523,15 @@ function drawAim() {
     g.font = "bold 18px system-ui, sans-serif"; g.textAlign = "center"; g.textBaseline = "middle";
     g.fillText(String(p.panel), x0 + w / 2, z0 + hh / 2);
   }
+  const last = api.responses[api.responses.length - 1];
+  if (last && last.miss) { // where the last pitch was aimed, and where it crossed
+    const [mx, mz] = P.toPx(...last.miss.aim_in), [cx, cz] = P.toPx(...last.miss.crossing_in);
+    g.strokeStyle = "#36e0ff"; g.lineWidth = 1.5; g.setLineDash([3, 2]);
+    g.beginPath(); g.moveTo(mx, mz); g.lineTo(cx, cz); g.stroke(); g.setLineDash([]);
+    g.beginPath(); g.arc(cx, cz, 1.45 * P.s, 0, 2 * Math.PI); g.fillStyle = "rgba(54,224,255,0.85)"; g.fill();
+    g.strokeStyle = "#0b1429"; g.lineWidth = 1; g.stroke();
+    c.dataset.crossing = `${cx.toFixed(1)},${cz.toFixed(1)}`;
+  } else delete c.dataset.crossing;
   let [ax, az] = P.toPx(state.aim.x, state.aim.z);
   ax = Math.max(4, Math.min(c.width - 4, ax)); az = Math.max(4, Math.min(c.height - 4, az));
   g.strokeStyle = "#ff5a36"; g.lineWidth = 2;
@@ -414,6 +591,7 @@ async function startGame(ev) {
     const g = await request("POST", "/api/games", { name, difficulty });
     state.game = g.game; state.finished = false; state.standing = g.panels; state.pitched = 0;
     api.responses.length = 0;
+    endReplay(); crossMarker.visible = missLine.visible = ball.visible = false; $("replay").disabled = true; $("call-detail").textContent = "";
     $("who").textContent = `${g.name} · ${g.difficulty}`;
     buildBoard(); setPanels(g.panels, false); updateHud({ ...g, call: null });
     $("start").classList.add("hidden"); $("end").classList.add("hidden");
@@ -461,6 +639,7 @@ function onKey(e) {
     case "4": setCamera("side"); break;
     case "t": case "T": toggleTrail(); break;
     case "m": case "M": toggleMute(); break;
+    case "v": case "V": if (replay) endReplay(); else startReplay(); break;
     default: return;
   }
   e.preventDefault();
@@ -504,6 +683,8 @@ async function main() {
     const [x, z] = P.fromPx((e.clientX - r.left) * c.width / r.width, (e.clientY - r.top) * c.height / r.height);
     state.aim = { x: Math.round(x * 2) / 2, z: Math.round(z * 2) / 2 }; clampAim(); clearField("aim");
   });
+  $("replay").addEventListener("click", () => { if (replay) endReplay(); else startReplay(); $("replay").blur(); });
+  $("replay").disabled = true;
   ({ toggleTrail, toggleMute } = wireGame({
     state, start: startGame, go: throwPitch, goButton: "throw", setCamera, onKey,
     trail: (on) => { if (!on) trail.clear(); },

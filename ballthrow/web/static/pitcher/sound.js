@@ -1,5 +1,5 @@
 // The pitcher game's sound effects: the mitt's pop, the umpire's call (a sawtooth voice through
-// two formant filters), a bounce, a panel falling. Built on /static/common/audio.js.
+// two formant filters), a bounce, a panel falling, the crowd. Built on /static/common/audio.js.
 import { audio, envelope, filtered } from "/static/common/audio.js";
 
 export function pop() { // leather on leather: a bright noise crack over a low thump
@@ -63,4 +63,12 @@ export function umpire(call) {
     t += d;
   }
   src.start(a.currentTime); src.stop(t + 0.05);
+}
+
+export function crowd(strength = 1) { // the stands: band-passed noise swelling and dying away (a strike, a panel)
+  const a = audio(); if (!a) return;
+  const t = a.currentTime, len = 1.2 + 1.2 * strength;
+  const [n, f] = filtered(a, len, "bandpass", 800, 0.6);
+  f.frequency.setValueAtTime(650, t); f.frequency.linearRampToValueAtTime(1050, t + len);
+  envelope(a, f, t, 0.18 + 0.27 * strength, 0.3, len - 0.3); n.start(t);
 }
