@@ -167,7 +167,8 @@ def play(shot: Shot, level: str, seed: np.random.SeedSequence) -> dict[str, Any]
                   "topspin_rps": shot.topspin, "sidespin_rps": shot.sidespin},
         "struck": {"x_m": struck.aim_x, "z_m": struck.aim_z, "speed_kmh": struck.speed * MPS_TO_KMH,
                    "topspin_rps": struck.topspin, "sidespin_rps": struck.sidespin},
-        "miss": miss(shot, struck, None if crossing is None else (crossing["x"], crossing["z"])),
+        "miss": miss(shot, struck, None if crossing is None or _deflected(k.events, crossing["t"])
+                     else (crossing["x"], crossing["z"])),  # fmt: skip
         "speed_kmh": struck.speed * MPS_TO_KMH,
         "release": list(k.pitch.release.position) if k.pitch else [0.0, geo.PENALTY_MARK, 0.11],
         "events": [{"kind": e["kind"], "t": e["t"], "position": e["position"]} for e in k.events],
@@ -186,6 +187,15 @@ MISS_NAMES = {"scatter": "kick scatter", "flight": "knuckle in flight"}
 ON_TARGET_M = 0.1  # a crossing this close to the aim point is on target: no reason is named
 
 
+DEFLECTORS = ("keeper", "post", "crossbar")
+
+
+def _deflected(events: list[dict[str, Any]], t: float) -> bool:
+    """Whether the keeper or the woodwork touched the ball before it crossed the line at t: its
+    crossing is then no longer where the flight would have taken it."""
+    return any(e["kind"] in DEFLECTORS and e["t"] <= t for e in events)
+
+
 def _panel(x: float, z: float) -> str | None:
     i = int(geo.panel_index(x, z))
     return geo.PANELS[i] if i >= 0 else None
@@ -194,7 +204,8 @@ def _panel(x: float, z: float) -> str | None:
 def miss(shot: Shot, struck: Shot, crossing: tuple[float, float] | None) -> dict[str, Any]:
     """Why the ball crossed the goal line where it did rather than at the aim point: the shift (m)
     of each random term, adding up exactly to the crossing minus the aim point. With no crossing
-    (saved, or short) only the scatter is known: where the kick was struck at."""
+    of its own (saved, short, or off the keeper or the woodwork) only the scatter is known: where
+    the kick was struck at."""
     aim, at = (shot.aim_x, shot.aim_z), (struck.aim_x, struck.aim_z)
     terms = {"scatter": [at[0] - aim[0], at[1] - aim[1]]}
     if crossing is not None:

@@ -90,7 +90,8 @@ def test_a_kick_says_where_it_crossed_and_why(client):
         m = k["miss"]
         assert m["aim_m"] == pytest.approx(list(aim)) and m["aim_m"] == pytest.approx([k["asked"]["x_m"], k["asked"]["z_m"]])
         assert m["terms_m"]["scatter"] == pytest.approx([k["struck"]["x_m"] - aim[0], k["struck"]["z_m"] - aim[1]], abs=1e-9)
-        if k["crossing"] is None:
+        touched = [e for e in k["events"] if e["kind"] in ("keeper", "post", "crossbar")]
+        if k["crossing"] is None or (touched and touched[0]["t"] <= k["crossing"]["t"]):  # no flight's own crossing
             assert m["crossing_m"] is None and set(m["terms_m"]) == {"scatter"}
         else:
             c = [k["crossing"]["x_m"], k["crossing"]["z_m"]]

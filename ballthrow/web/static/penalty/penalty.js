@@ -12,13 +12,17 @@ const TEMPO = Math.max(0.25, Math.min(20, Number(params.get("tempo")) || 1)); //
 let LOW = false; // no shadows or antialiasing: asked (?quality=low), or a software renderer (page.js)
 const WAIT = 0.45; // s between the whistle and the run-up
 const LINGER = 1.4; // s the end of a kick stays on screen
+const SLOW = 0.25; // the replay's speed: a quarter of real time
+const REPLAY_HOLD = 1.4; // s the replay holds the ball at the goal line
+const REPLAY_MIN_FRAMES = 4; // frames of the flight, however slow the machine
+const SHAKE_MS = 300, SHAKE_M = 0.06; // the camera's shake on the woodwork or a goal
 
 const state = {
   config: null, shootout: null, busy: false, finished: false, camera: "shootout",
   trail: localStorage.getItem("ballthrow.trail") !== "0",
   aim: { x: 0, z: 1.22 }, speed: 95, topspin: 0, sidespin: 0, kicks: [],
 };
-const api = window.ballthrow = { state, responses: [], errors: [], flights: [], ready: false };
+const api = window.ballthrow = { state, responses: [], errors: [], flights: [], ready: false, calls: [], replays: [] };
 
 let toggleTrail = () => {}, toggleMute = () => {}; // the toolbar's, once wireGame has run
 const showError = errorBanner(api, 6000);
@@ -34,6 +38,7 @@ let arena = null, desc = null, ball = null, kicker = null, run = null, trail = n
 const keeper = {}; // body name -> its group
 const mouth = {}; // panel name -> mesh (the goal judge's inert panels: lit up where a goal went in)
 const spot = new THREE.Vector3();
+let crossMarker = null, missLine = null, shake = null, replay = null;
 
 const resize = fillWindow(renderer, camera);
 
@@ -71,6 +76,15 @@ async function loadScene() {
   aimMarker.rotation.x = Math.PI / 2; // into the goal line's x-z plane
   aimMarker.renderOrder = 10;
   scene.add(aimMarker);
+  // where the last kick crossed the goal line: a ring the ball's size, a line from the aim point
+  const R = desc.ball.radius;
+  crossMarker = new THREE.Mesh(new THREE.RingGeometry(R * 0.85, R * 1.3, 40), new THREE.MeshBasicMaterial({ color: 0x36e0ff, transparent: true, opacity: 0.95, side: THREE.DoubleSide, depthTest: false }));
+  crossMarker.rotation.x = Math.PI / 2; crossMarker.renderOrder = 11; crossMarker.visible = false;
+  scene.add(crossMarker);
+  missLine = new THREE.Line(new THREE.BufferGeometry().setFromPoints([new THREE.Vector3(), new THREE.Vector3()]),
+    new THREE.LineBasicMaterial({ color: 0x36e0ff, transparent: true, opacity: 0.85, depthTest: false }));
+  missLine.renderOrder = 11; missLine.visible = false;
+  scene.add(missLine);
   setCamera(state.camera);
   resize();
 }
@@ -81,6 +95,19 @@ function setCamera(name) {
   applyCamera(camera, cams[name]);
   document.querySelectorAll("[data-cam]").forEach((b) => b.classList.toggle("on", b.dataset.cam === name));
 }
+
+function lookFrom({ pos, target, fovy }) { // a camera of the page's own: from pos, at target, z up
+  camera.position.set(...pos); camera.up.set(0, 0, 1); camera.lookAt(...target);
+  camera.fov = fovy; camera.updateProjectionMatrix();
+}
+
+// a world point's place on the screen (CSS px from the page's top left), for tests and the layout
+const _p = new THREE.Vector3();
+api.project = ([x, y, z]) => {
+  camera.updateMatrixWorld(); _p.set(x, y, z).project(camera);
+  const r = renderer.domElement.getBoundingClientRect();
+  return [r.left + (_p.x + 1) / 2 * r.width, r.top + (1 - _p.y) / 2 * r.height, _p.z < 1];
+};
 
 // ---------------------------------------------------------------- the kick
 let play = null; // {t0, phase, response, ...}
@@ -102,8 +129,11 @@ const round = (x, d) => Math.round(x * 10 ** d) / 10 ** d;
 
 function takeKick() {
   if (!state.shootout || state.busy || state.finished || !run) return;
+  endReplay();
   state.busy = true;
   $("kick").disabled = true;
+  $("replay").disabled = true;
+  crossMarker.visible = missLine.visible = false;
   const body = currentKick();
   body.kick_number = state.kicks.length + 1; // asked again after a lost answer, the server answers the same kick
   const started = clock();
@@ -144,10 +174,26 @@ function frame(raw) {
   const now = clock(raw);
   if (play && play.phase === "flight") play.flightFrames = (play.flightFrames || 0) + 1;
   if (play) step(now);
+  else if (replay) replayStep(raw);
   api.phase = play ? play.phase : "idle";
   if (aimMarker) { aimMarker.position.set(state.aim.x, 0.02, state.aim.z); aimMarker.visible = !play || play.phase === "runup"; }
   for (const m of Object.values(mouth)) if (m.material.opacity > 0 && !(play && play.lit === m)) m.material.opacity = Math.max(0, m.material.opacity - 0.02);
+  const shaken = shakeCamera(raw);
   renderer.render(scene, camera);
+  if (shaken) camera.position.sub(shaken);
+}
+
+// a small shake of the camera on the woodwork or a goal: an offset decaying over SHAKE_MS, in
+// whatever frames come (one or two on a slow machine: it costs nothing)
+const _shake = new THREE.Vector3();
+function shakeCamera(now) {
+  if (!shake) return null;
+  const s = (now - shake.t0) / (SHAKE_MS / Math.min(TEMPO, 4));
+  if (s >= 1) { shake = null; return null; }
+  const a = SHAKE_M * shake.size * (1 - s) * (1 - s);
+  _shake.set(Math.sin(now * 0.09) * a, 0, Math.cos(now * 0.071) * a * 0.7);
+  camera.position.add(_shake);
+  return _shake;
 }
 
 function step(now) {
@@ -187,6 +233,7 @@ function step(now) {
     trail.clear();
     state.busy = false;
     $("kick").disabled = state.finished;
+    $("replay").disabled = !r2.trajectory;
     if (r2.finished) showEnd(r2);
   }
 }
@@ -195,15 +242,15 @@ const PANEL_TEXT = { "top-left": "top left corner", "top-centre": "top, down the
   "middle-left": "left side", "middle-centre": "straight down the middle", "middle-right": "right side",
   "low-left": "bottom left corner", "low-centre": "low, down the middle", "low-right": "bottom right corner" };
 
-function reveal(r) {
-  play.revealed = true;
+function reveal(r, how = "live") {
+  if (how === "live") play.revealed = true;
   const b = $("banner"), g = state.config.goal, c = r.crossing, kmh = `${r.speed_kmh.toFixed(0)} km/h`;
   const wood = r.outcome === "post" ? "the post" : "the bar";
   let title, where;
   if (r.scored) {
     title = "GOAL!";
     where = `${r.outcome === "goal" ? "" : `off ${wood} and in · `}${PANEL_TEXT[r.panel] || r.panel} · ${kmh} · +${r.kick_points}`;
-    if (mouth[r.panel]) { mouth[r.panel].material.opacity = 0.45; play.lit = mouth[r.panel]; }
+    if (mouth[r.panel]) { mouth[r.panel].material.opacity = 0.45; if (play) play.lit = mouth[r.panel]; }
   } else if (r.outcome === "saved") {
     title = "SAVED!";
     where = `the keeper ${r.keeper && r.keeper.dive === "read" ? "read it" : "guessed right"}: he went ${r.keeper ? r.keeper.plan : "there"} · ${kmh}`;
@@ -221,10 +268,79 @@ function reveal(r) {
     where = kmh;
   }
   b.className = r.scored ? "goal" : r.outcome;
-  b.innerHTML = `${title}<small>${where}</small>`;
+  const why = r.miss ? `<small class="why">${r.miss.summary}</small>` : "";
+  b.innerHTML = `${how === "replay" ? '<span class="tag">replay</span>' : ""}${title}<small>${where}</small>${why}`;
   b.classList.add("show");
+  markCrossing(r);
+  $("call-detail").textContent = r.miss ? r.miss.summary : "";
+  $("call-detail").dataset.outcome = r.scored ? "goal" : r.outcome;
+  api.calls.push({ how, kick: r.kick_number, outcome: r.outcome, scored: r.scored, text: b.textContent });
+  if (how === "replay") return;
+  if (r.scored || r.outcome === "post" || r.outcome === "crossbar") shake = { t0: performance.now(), size: r.scored ? 0.6 : 1 };
   sound.crowd(r.scored);
   updateHud(r);
+}
+
+function markCrossing(r) { // the ring where the ball crossed the goal line, the line from the aim point
+  if (!r.crossing) { crossMarker.visible = missLine.visible = false; return; }
+  const c = [r.crossing.x_m, -0.02, r.crossing.z_m]; // on the goal line, a little behind it (seen through the mouth)
+  crossMarker.position.set(...c); crossMarker.visible = true;
+  const a = r.miss ? [r.miss.aim_m[0], -0.02, r.miss.aim_m[1]] : c;
+  missLine.geometry.setFromPoints([new THREE.Vector3(...a), new THREE.Vector3(...c)]); missLine.visible = true;
+}
+
+// ---------------------------------------------------------------- the replay
+// The last kick again at a quarter of its speed, from in front of the goal looking at where the
+// ball crosses (the keeper's dive on the same clock), on the motion the server sent; then held
+// there with the outcome spelled out. document.body.dataset.replay: "replaying", then "done".
+function startReplay() {
+  const r = api.responses[api.responses.length - 1];
+  if (!r || play || !arena) return;
+  endReplay();
+  const end = revealAt(r);
+  replay = { r, end, t: 0, last: null, i: 0, frames: 0, held: 0, revealed: false };
+  resetBall(); keeperReady(); run.pose(run.releaseT);
+  trail.clear();
+  crossMarker.visible = missLine.visible = false;
+  const cx = r.crossing ? r.crossing.x_m : r.miss.aim_m[0], cz = r.crossing ? r.crossing.z_m : r.miss.aim_m[1];
+  lookFrom({ pos: [0.45 * cx + 2.2, 6.5, 1.3], target: [0.8 * cx, 0, Math.min(cz, 1.6)], fovy: 50 });
+  document.body.dataset.replay = "replaying";
+  $("replay").classList.add("on");
+  const b = $("banner"); b.className = "replay show"; b.innerHTML = `<span class="tag">replay</span><small>${r.miss ? r.miss.summary : ""}</small>`;
+}
+
+function replayStep(now) {
+  const R = replay, r = R.r, tr = r.trajectory;
+  R.frames++;
+  const dt = R.last === null ? 0 : Math.min((now - R.last) / 1000 * TEMPO * SLOW, R.end / REPLAY_MIN_FRAMES);
+  R.last = now;
+  if (!R.revealed) {
+    R.t = Math.min(R.t + dt, R.end);
+    const [i, s] = sampleIndex(tr.t, R.t, R);
+    placeBall(ball, tr, i, s);
+    if (r.keeper) for (const [name, a] of Object.entries(r.keeper.bodies)) if (keeper[name]) setPose(keeper[name], a, i, s);
+    if (state.trail) trail.show(tr, i, ball.position);
+    if (R.t >= R.end) {
+      R.revealed = true; R.tHold = now;
+      if (r.crossing && r.scored) ball.position.set(r.crossing.x_m, 0, r.crossing.z_m);
+      reveal(r, "replay");
+      if (r.scored || r.outcome === "post" || r.outcome === "crossbar") shake = { t0: now, size: 0.6 };
+    }
+  } else if ((now - R.tHold) / 1000 * TEMPO > REPLAY_HOLD && ++R.held > 1) {
+    api.replays.push({ kick: r.kick_number, frames: R.frames, ball: ball.position.toArray(), crossing: r.crossing });
+    endReplay("done");
+  }
+}
+
+function endReplay(how = null) {
+  if (!replay) return;
+  replay = null;
+  document.body.dataset.replay = how || "stopped";
+  $("replay").classList.remove("on");
+  $("banner").classList.remove("show");
+  setCamera(state.camera);
+  resetBall(); keeperReady(); run.pose(0);
+  trail.clear();
 }
 
 // ---------------------------------------------------------------- HUD
@@ -302,6 +418,13 @@ function drawAim() {
     const [px, pz] = P.toPx(k.x_m, k.z_m);
     g.beginPath(); g.arc(px, pz, 3, 0, 2 * Math.PI); g.fillStyle = OUTCOME_COLOR(k); g.fill();
   }
+  const last = api.responses[api.responses.length - 1];
+  if (last && last.miss && last.miss.crossing_m) { // the last kick: from its aim point to where it crossed
+    const [mx, mz] = P.toPx(...last.miss.aim_m), [cx, cz] = P.toPx(...last.miss.crossing_m);
+    g.strokeStyle = "#36e0ff"; g.lineWidth = 1.5; g.setLineDash([3, 2]); g.beginPath(); g.moveTo(mx, mz); g.lineTo(cx, cz); g.stroke(); g.setLineDash([]);
+    g.beginPath(); g.arc(cx, cz, Math.max(3, 0.11 * P.s), 0, 2 * Math.PI); g.fillStyle = "rgba(54,224,255,0.85)"; g.fill();
+    c.dataset.crossing = `${cx.toFixed(1)},${cz.toFixed(1)}`;
+  } else delete c.dataset.crossing;
   const [ax, az] = P.toPx(state.aim.x, state.aim.z);
   g.strokeStyle = "#ff5a36"; g.lineWidth = 2;
   g.beginPath(); g.arc(ax, az, Math.max(3, 0.11 * P.s), 0, 2 * Math.PI); g.stroke();
@@ -316,15 +439,31 @@ function drawGoalChart() {
   const P = goalProjector(c, 4, [-4.5, 4.5], [0, 3.0]);
   drawGoal(g, P, false);
   let n = 0;
-  state.kicks.forEach((k) => {
+  const placed = [], R = 5;
+  state.kicks.forEach((k) => { // a small dot where it crossed, its number in a disc moved off others' numbers
     if (k.x_m === null) return;
     n++;
     const [px, pz] = P.toPx(k.x_m, k.z_m);
-    g.beginPath(); g.arc(px, pz, 4, 0, 2 * Math.PI); g.fillStyle = OUTCOME_COLOR(k); g.fill();
-    g.fillStyle = "#0b1429"; g.font = "bold 8px sans-serif"; g.textAlign = "center"; g.textBaseline = "middle"; g.fillText(String(k.number), px, pz + 0.5);
+    let at = [px, pz];
+    for (const [dx, dz] of LABEL_SPOTS) {
+      const q = [Math.max(R, Math.min(c.width - R, px + dx * R)), Math.max(R, Math.min(c.height - R, pz + dz * R))];
+      if (placed.every((o) => Math.hypot(o[0] - q[0], o[1] - q[1]) >= 2 * R)) { at = q; break; }
+    }
+    placed.push(at);
+    g.fillStyle = g.strokeStyle = OUTCOME_COLOR(k);
+    if (at[0] !== px || at[1] !== pz) { g.lineWidth = 1; g.beginPath(); g.moveTo(px, pz); g.lineTo(at[0], at[1]); g.stroke(); }
+    g.beginPath(); g.arc(px, pz, 1.8, 0, 2 * Math.PI); g.fill();
+    g.beginPath(); g.arc(at[0], at[1], R - 0.5, 0, 2 * Math.PI); g.fill();
+    g.fillStyle = "#0b1429"; g.font = "bold 8px sans-serif"; g.textAlign = "center"; g.textBaseline = "middle"; g.fillText(String(k.number), at[0], at[1] + 0.5);
   });
   c.dataset.count = String(n);
+  c.dataset.labels = JSON.stringify(placed.map((q) => q.map((v) => Math.round(v * 10) / 10)));
 }
+
+// label places around a dot, in units of a label's radius: on it, then rings of 8, 16, 24 spots
+const LABEL_SPOTS = [[0, 0], ...[1, 2, 3].flatMap((ring) => Array.from({ length: 8 * ring }, (_, k) => {
+  const a = (k / (8 * ring)) * 2 * Math.PI; return [Math.cos(a) * 2 * ring, Math.sin(a) * 2 * ring];
+}))];
 
 // ---------------------------------------------------------------- controls
 function setControl(name, value) {
@@ -364,6 +503,7 @@ async function startShootout(ev) {
     const s = await request("POST", "/api/penalties", { name, difficulty });
     state.shootout = s.shootout; state.finished = false; state.kicks = [];
     api.responses.length = 0;
+    endReplay(); crossMarker.visible = missLine.visible = false; $("replay").disabled = true; $("call-detail").textContent = "";
     $("who").textContent = `${s.name} · ${s.difficulty}`;
     updateHud({ ...s });
     $("start").classList.add("hidden"); $("end").classList.add("hidden");
@@ -419,6 +559,7 @@ function onKey(e) {
     case "t": case "T": toggleTrail(); break;
     case "m": case "M": toggleMute(); break;
     case "p": case "P": setPaused(pausedAt === null); break;
+    case "v": case "V": if (replay) endReplay(); else startReplay(); break;
     default: return;
   }
   e.preventDefault();
@@ -447,6 +588,8 @@ async function main() {
     const [x, z] = P.fromPx((e.clientX - r.left) * c.width / r.width, (e.clientY - r.top) * c.height / r.height);
     state.aim = { x: round(x, 1), z: round(z, 1) }; clampAim();
   });
+  $("replay").addEventListener("click", () => { if (replay) endReplay(); else startReplay(); $("replay").blur(); });
+  $("replay").disabled = true;
   ({ toggleTrail, toggleMute } = wireGame({
     state, start: startShootout, go: takeKick, goButton: "kick", setCamera, onKey,
     trail: (on) => { if (!on) trail.clear(); },
