@@ -16,6 +16,7 @@ const SLOW = 0.25; // the replay's speed: a quarter of real time
 const REPLAY_HOLD = 1.4; // s the replay holds the ball at the goal line
 const REPLAY_MIN_FRAMES = 4; // frames of the flight, however slow the machine
 const SHAKE_MS = 300, SHAKE_M = 0.06; // the camera's shake on the woodwork or a goal
+const PORTRAIT = 1.2; // below this aspect ratio the cameras keep their horizontal field of view
 
 const state = {
   config: null, shootout: null, busy: false, finished: false, camera: "shootout",
@@ -65,6 +66,7 @@ async function loadScene() {
   addSky(scene, desc);
   addLights(scene, desc, new THREE.Vector3(0, 6, 0));
   cams = desc.cameras;
+  window.addEventListener("resize", () => { if (!replay) setCamera(state.camera); });
   kicker = buildModel(prop);
   scene.add(kicker.root);
   run = animator(prop, kicker.bodies);
@@ -85,14 +87,18 @@ async function loadScene() {
     new THREE.LineBasicMaterial({ color: 0x36e0ff, transparent: true, opacity: 0.85, depthTest: false }));
   missLine.renderOrder = 11; missLine.visible = false;
   scene.add(missLine);
+  resize(); // the window's aspect first: a camera may widen for it
   setCamera(state.camera);
-  resize();
 }
 
 function setCamera(name) {
   if (!cams[name]) return;
   state.camera = name;
   applyCamera(camera, cams[name]);
+  if (camera.aspect < PORTRAIT) { // a phone upright: the camera's width kept, its height widened (the goal in view)
+    camera.fov = Math.min(120, 360 / Math.PI * Math.atan(Math.tan(cams[name].fovy * Math.PI / 360) * PORTRAIT / camera.aspect));
+    camera.updateProjectionMatrix();
+  }
   document.querySelectorAll("[data-cam]").forEach((b) => b.classList.toggle("on", b.dataset.cam === name));
 }
 

@@ -137,9 +137,12 @@ async function loadScene() {
   }
   // the side view framed on the flight, the plate in the open middle of the screen (the model's
   // own side camera put it at the left edge, under the statistics box)
-  cams.side = { ...cams.side, look: { pos: [10.5, 10.5, 1.6], target: [0, 6.2, 0.9], fovy: 50 } };
+  // (24 m off the line, level with its middle: the plate left of centre, the pitcher right,
+  // clear of the controls; the horizontal field of view kept on a narrow screen)
+  cams.side = { ...cams.side, look: { pos: [24, 10.6, 2.1], target: [0, 10.6, 0.9], fovy: 50, wide: 16 / 9 } };
+  window.addEventListener("resize", () => { if (!replay && cams[state.camera] && cams[state.camera].look) setCamera(state.camera); });
+  resize(); // the window's aspect first: a camera may widen for it
   setCamera(state.camera);
-  resize();
 }
 
 function setCamera(name) {
@@ -158,11 +161,13 @@ function placeFigure(release) {
   pitcher.root.position.copy(figureOffset);
 }
 
-function lookFrom({ pos, target, fovy }) { // a camera of the page's own: from pos, at target, z up
+function lookFrom({ pos, target, fovy, wide }) { // a camera of the page's own: from pos, at target, z up
   camera.position.set(...pos);
   camera.up.set(0, 0, 1);
   camera.lookAt(...target);
-  camera.fov = fovy;
+  // wide: the aspect ratio below which the horizontal field of view is kept (the fovy widened)
+  const keep = wide && camera.aspect < wide ? Math.tan(fovy * Math.PI / 360) * wide / camera.aspect : null;
+  camera.fov = keep ? Math.min(150, 360 / Math.PI * Math.atan(keep)) : fovy;
   camera.updateProjectionMatrix();
 }
 
