@@ -23,7 +23,7 @@ const state = {
   trail: localStorage.getItem("ballthrow.trail") !== "0",
   aim: { x: 0, z: 1.22 }, speed: 95, topspin: 0, sidespin: 0, kicks: [],
 };
-const api = window.ballthrow = { state, responses: [], errors: [], flights: [], ready: false, calls: [], replays: [] };
+const api = window.ballthrow = { state, responses: [], errors: [], flights: [], ready: false, calls: [], replays: [], shakes: 0 };
 
 let toggleTrail = () => {}, toggleMute = () => {}; // the toolbar's, once wireGame has run
 const showError = errorBanner(api, 6000);
@@ -66,6 +66,11 @@ async function loadScene() {
   addSky(scene, desc);
   addLights(scene, desc, new THREE.Vector3(0, 6, 0));
   cams = desc.cameras;
+  // behind the goal, further back and to one side: both posts in view, clear of the controls on
+  // the right (the model's own camera, 4.2 m behind the line, put the far post under them)
+  // (upright, on a phone, the controls are along the bottom: straight behind the middle)
+  cams.keeper = { ...cams.keeper, look: { pos: [1.2, -6.8, 1.6], target: [1.2, 0, 1.1], fovy: 55 },
+    upright: { pos: [0, -6.8, 1.6], target: [0, 0, 1.1], fovy: 55 } };
   window.addEventListener("resize", () => { if (!replay) setCamera(state.camera); });
   kicker = buildModel(prop);
   scene.add(kicker.root);
@@ -94,9 +99,10 @@ async function loadScene() {
 function setCamera(name) {
   if (!cams[name]) return;
   state.camera = name;
-  applyCamera(camera, cams[name]);
+  const cam = (camera.aspect < PORTRAIT && cams[name].upright) || cams[name].look || cams[name];
+  if (cam.target) lookFrom(cam); else applyCamera(camera, cam);
   if (camera.aspect < PORTRAIT) { // a phone upright: the camera's width kept, its height widened (the goal in view)
-    camera.fov = Math.min(120, 360 / Math.PI * Math.atan(Math.tan(cams[name].fovy * Math.PI / 360) * PORTRAIT / camera.aspect));
+    camera.fov = Math.min(120, 360 / Math.PI * Math.atan(Math.tan(cam.fovy * Math.PI / 360) * PORTRAIT / camera.aspect));
     camera.updateProjectionMatrix();
   }
   document.querySelectorAll("[data-cam]").forEach((b) => b.classList.toggle("on", b.dataset.cam === name));
@@ -282,7 +288,7 @@ function reveal(r, how = "live") {
   $("call-detail").dataset.outcome = r.scored ? "goal" : r.outcome;
   api.calls.push({ how, kick: r.kick_number, outcome: r.outcome, scored: r.scored, text: b.textContent });
   if (how === "replay") return;
-  if (r.scored || r.outcome === "post" || r.outcome === "crossbar") shake = { t0: performance.now(), size: r.scored ? 0.6 : 1 };
+  if (r.scored || r.outcome === "post" || r.outcome === "crossbar") { api.shakes++; shake = { t0: performance.now(), size: r.scored ? 0.6 : 1 }; }
   sound.crowd(r.scored);
   updateHud(r);
 }
@@ -330,7 +336,7 @@ function replayStep(now) {
       R.revealed = true; R.tHold = now;
       if (r.crossing && r.scored) ball.position.set(r.crossing.x_m, 0, r.crossing.z_m);
       reveal(r, "replay");
-      if (r.scored || r.outcome === "post" || r.outcome === "crossbar") shake = { t0: now, size: 0.6 };
+      if (r.scored || r.outcome === "post" || r.outcome === "crossbar") { api.shakes++; shake = { t0: now, size: 0.6 }; }
     }
   } else if ((now - R.tHold) / 1000 * TEMPO > REPLAY_HOLD && ++R.held > 1) {
     api.replays.push({ kick: r.kick_number, frames: R.frames, ball: ball.position.toArray(), crossing: r.crossing });

@@ -23,7 +23,7 @@ const state = {
   trail: localStorage.getItem("ballthrow.trail") !== "0",
   aim: { x: 0, z: 30 }, preset: "four-seam", unit: "mph", pitched: 0,
 };
-const api = window.ballthrow = { state, responses: [], errors: [], flights: [], ready: false, calls: [], replays: [] };
+const api = window.ballthrow = { state, responses: [], errors: [], flights: [], ready: false, calls: [], replays: [], shakes: 0 };
 
 let toggleTrail = () => {}, toggleMute = () => {}; // the toolbar's, once wireGame has run
 const showError = errorBanner(api, 5000);
@@ -140,7 +140,7 @@ async function loadScene() {
   // (24 m off the line, level with its middle: the plate left of centre, the pitcher right,
   // clear of the controls; the horizontal field of view kept on a narrow screen)
   cams.side = { ...cams.side, look: { pos: [24, 10.6, 2.1], target: [0, 10.6, 0.9], fovy: 50, wide: 16 / 9 } };
-  window.addEventListener("resize", () => { if (!replay && cams[state.camera] && cams[state.camera].look) setCamera(state.camera); });
+  window.addEventListener("resize", () => { if (!replay) setCamera(state.camera); });
   resize(); // the window's aspect first: a camera may widen for it
   setCamera(state.camera);
 }
@@ -149,7 +149,7 @@ function setCamera(name) {
   if (!cams[name]) return;
   state.camera = name;
   if (cams[name].look) lookFrom(cams[name].look);
-  else applyCamera(camera, cams[name]);
+  else { applyCamera(camera, cams[name]); fitFov(cams[name].fovy); }
   if (pitcher) pitcher.root.visible = name !== "pitcher"; // his view is over his shoulder: he is not in it
   document.querySelectorAll("[data-cam]").forEach((b) => b.classList.toggle("on", b.dataset.cam === name));
 }
@@ -165,9 +165,14 @@ function lookFrom({ pos, target, fovy, wide }) { // a camera of the page's own: 
   camera.position.set(...pos);
   camera.up.set(0, 0, 1);
   camera.lookAt(...target);
-  // wide: the aspect ratio below which the horizontal field of view is kept (the fovy widened)
-  const keep = wide && camera.aspect < wide ? Math.tan(fovy * Math.PI / 360) * wide / camera.aspect : null;
-  camera.fov = keep ? Math.min(150, 360 / Math.PI * Math.atan(keep)) : fovy;
+  fitFov(fovy, wide);
+}
+
+// the camera's vertical field of view, widened on a screen narrower than `wide` (width / height)
+// so that what it shows across is kept: a phone held upright still sees the board and the flight
+const PORTRAIT = 1.2;
+function fitFov(fovy, wide = PORTRAIT) {
+  camera.fov = camera.aspect < wide ? Math.min(150, 360 / Math.PI * Math.atan(Math.tan(fovy * Math.PI / 360) * wide / camera.aspect)) : fovy;
   camera.updateProjectionMatrix();
 }
 
@@ -345,7 +350,7 @@ function ballAtCrossing(r) { // the ball, the crossing ring and the line from th
 }
 
 function hitJuice(r) { // a panel knocked out: the camera shakes; a strike: the crowd swells
-  if (r.panel) shake = { t0: performance.now() };
+  if (r.panel) { api.shakes++; shake = { t0: performance.now() }; }
   if (r.call === "strike") sound.crowd(r.panel ? 1 : 0.5);
 }
 
@@ -393,7 +398,7 @@ function replayStep(now) {
       R.crossed = true; R.tHold = now;
       ballAtCrossing(r);
       setPanels(r.panels, true);
-      if (r.panel) shake = { t0: now };
+      if (r.panel) { api.shakes++; shake = { t0: now }; }
       showCall(r, "replay");
     }
   } else if ((now - R.tHold) / 1000 * TEMPO > REPLAY_HOLD && ++R.held > 1) { // held a while, and drawn
