@@ -297,8 +297,10 @@ function markCrossing(r) { // the ring where the ball crossed the goal line, the
   if (!r.crossing) { crossMarker.visible = missLine.visible = false; return; }
   const c = [r.crossing.x_m, -0.02, r.crossing.z_m]; // on the goal line, a little behind it (seen through the mouth)
   crossMarker.position.set(...c); crossMarker.visible = true;
-  const a = r.miss ? [r.miss.aim_m[0], -0.02, r.miss.aim_m[1]] : c;
-  missLine.geometry.setFromPoints([new THREE.Vector3(...a), new THREE.Vector3(...c)]); missLine.visible = true;
+  // the line from the aim point only where the flight itself got there (not off the keeper or the woodwork)
+  const a = r.miss && r.miss.crossing_m ? [r.miss.aim_m[0], -0.02, r.miss.aim_m[1]] : null;
+  if (a) missLine.geometry.setFromPoints([new THREE.Vector3(...a), new THREE.Vector3(...c)]);
+  missLine.visible = !!a;
 }
 
 // ---------------------------------------------------------------- the replay
