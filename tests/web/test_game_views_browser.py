@@ -17,6 +17,7 @@ IN = 0.0254
 PLATE_FRONT_Y = 17 * IN
 WIDE = {"width": 1280, "height": 720}
 PHONE = {"width": 390, "height": 844}
+SMALL = {"width": 800, "height": 560}
 # counts every Web Audio buffer the page makes (its length, s) and every context it opens
 COUNT_SOUNDS = """
 window.__buffers = []; window.__contexts = 0;
@@ -170,7 +171,7 @@ def one_line(page, selector):
     }""")
 
 
-@pytest.mark.parametrize("size", [WIDE, PHONE], ids=["1280x720", "390x844"])
+@pytest.mark.parametrize("size", [WIDE, SMALL, PHONE], ids=["1280x720", "800x560", "390x844"])
 def test_titles_stay_on_one_line_and_the_boxes_leave_the_plate_and_goal_in_view(server, browser, size):
     page, problems = open_page(browser, server + "/?quality=low", size)
     for sel in ["#hud .brand .title", "#start .card h1"]:
@@ -180,6 +181,8 @@ def test_titles_stay_on_one_line_and_the_boxes_leave_the_plate_and_goal_in_view(
     page.wait_for_function("window.ballthrow.state.game !== null")
     for i in range(page.locator(".toolbar button").count()):
         assert (got := one_line(page, f".toolbar button >> nth={i}"))["ok"], got
+        box = page.locator(f".toolbar button >> nth={i}").bounding_box()
+        assert box["x"] >= 0 and box["x"] + box["width"] <= size["width"], (got["text"], box)  # none cut off
     boxes = {b: page.locator(b).bounding_box() for b in ("#stats", "#panel", "#hud")}
     boxes = {k: {"left": v["x"], "top": v["y"], "right": v["x"] + v["width"], "bottom": v["y"] + v["height"]} for k, v in boxes.items()}
     # where the board's middle, and the plate (its front edge, on the ground) seen from the side
@@ -203,6 +206,8 @@ def test_titles_stay_on_one_line_and_the_boxes_leave_the_plate_and_goal_in_view(
     page.wait_for_function("window.ballthrow.state.shootout !== null")
     for i in range(page.locator(".toolbar button").count()):
         assert (got := one_line(page, f".toolbar button >> nth={i}"))["ok"], got
+        box = page.locator(f".toolbar button >> nth={i}").bounding_box()
+        assert box["x"] >= 0 and box["x"] + box["width"] <= size["width"], (got["text"], box)  # none cut off
     boxes = {b: page.locator(b).bounding_box() for b in ("#stats", "#panel", "#hud")}
     boxes = {k: {"left": v["x"], "top": v["y"], "right": v["x"] + v["width"], "bottom": v["y"] + v["height"]} for k, v in boxes.items()}
     for cam in ["shootout", "keeper"]:

@@ -66,11 +66,9 @@ async function loadScene() {
   addSky(scene, desc);
   addLights(scene, desc, new THREE.Vector3(0, 6, 0));
   cams = desc.cameras;
-  // behind the goal, further back and to one side: both posts in view, clear of the controls on
-  // the right (the model's own camera, 4.2 m behind the line, put the far post under them)
-  // (upright, on a phone, the controls are along the bottom: straight behind the middle)
-  cams.keeper = { ...cams.keeper, look: { pos: [1.2, -6.8, 1.6], target: [1.2, 0, 1.1], fovy: 55 },
-    upright: { pos: [0, -6.8, 1.6], target: [0, 0, 1.1], fovy: 55 } };
+  // behind the goal, further back: both posts in view (the model's own camera, 4.2 m behind the
+  // line, had them at the screen's edges, the far one under the controls)
+  cams.keeper = { ...cams.keeper, look: { pos: [0, -8.5, 1.7], target: [0, 0, 1.1], fovy: 55 } };
   window.addEventListener("resize", () => { if (!replay) setCamera(state.camera); });
   kicker = buildModel(prop);
   scene.add(kicker.root);
@@ -99,18 +97,30 @@ async function loadScene() {
 function setCamera(name) {
   if (!cams[name]) return;
   state.camera = name;
-  const cam = (camera.aspect < PORTRAIT && cams[name].upright) || cams[name].look || cams[name];
-  if (cam.target) lookFrom(cam); else applyCamera(camera, cam);
-  if (camera.aspect < PORTRAIT) { // a phone upright: the camera's width kept, its height widened (the goal in view)
-    camera.fov = Math.min(120, 360 / Math.PI * Math.atan(Math.tan(cam.fovy * Math.PI / 360) * PORTRAIT / camera.aspect));
-    camera.updateProjectionMatrix();
-  }
+  const cam = cams[name].look || cams[name];
+  if (cam.target) lookFrom(cam); else { applyCamera(camera, cam); fitView(cam.fovy); }
   document.querySelectorAll("[data-cam]").forEach((b) => b.classList.toggle("on", b.dataset.cam === name));
 }
 
 function lookFrom({ pos, target, fovy }) { // a camera of the page's own: from pos, at target, z up
   camera.position.set(...pos); camera.up.set(0, 0, 1); camera.lookAt(...target);
-  camera.fov = fovy; camera.updateProjectionMatrix();
+  fitView(fovy);
+}
+
+// The view fitted to the screen: upright (a phone) the camera keeps its width, its height widened,
+// so the goal stays in view; otherwise the picture's centre moves left by half the controls'
+// width, into the middle of the part of the screen they leave free (the far post was under them).
+function fitView(fovy) {
+  const w = window.innerWidth, h = window.innerHeight, aspect = w / h;
+  if (aspect < PORTRAIT) {
+    camera.clearViewOffset(); camera.aspect = aspect;
+    camera.fov = Math.min(120, 360 / Math.PI * Math.atan(Math.tan(fovy * Math.PI / 360) * PORTRAIT / aspect));
+  } else {
+    const panel = $("panel").getBoundingClientRect(), shift = Math.max(0, (w - panel.left) / 2);
+    camera.aspect = (w + 2 * shift) / h; camera.fov = fovy;
+    camera.setViewOffset(w + 2 * shift, h, 2 * shift, 0, w, h);
+  }
+  camera.updateProjectionMatrix();
 }
 
 // a world point's place on the screen (CSS px from the page's top left), for tests and the layout

@@ -137,9 +137,9 @@ async function loadScene() {
   }
   // the side view framed on the flight, the plate in the open middle of the screen (the model's
   // own side camera put it at the left edge, under the statistics box)
-  // (24 m off the line, level with its middle: the plate left of centre, the pitcher right,
+  // (31 m off the line, level with its middle: the plate at 30% of the width, the pitcher at 66%,
   // clear of the controls; the horizontal field of view kept on a narrow screen)
-  cams.side = { ...cams.side, look: { pos: [24, 10.6, 2.1], target: [0, 10.6, 0.9], fovy: 50, wide: 16 / 9 } };
+  cams.side = { ...cams.side, look: { pos: [31, 10.6, 2.5], target: [0, 10.6, 0.9], fovy: 50, wide: 16 / 9 } };
   window.addEventListener("resize", () => { if (!replay) setCamera(state.camera); });
   resize(); // the window's aspect first: a camera may widen for it
   setCamera(state.camera);
