@@ -1,7 +1,8 @@
 """The physics pool: MuJoCo pitches run on worker processes, never on the event loop.
 
-Threads would not help: the force law is Python and holds the GIL four times a step (README,
-benchmarks: 2 threads run at 0.71x one, 2 processes at 1.73x). Each worker is started with
+Threads would not help: the force law runs natively (no GIL), but the stepping loop around it
+(recording, contact checks, judges) is Python, so whole pitches on threads stay GIL-bound (README,
+benchmarks). Each worker is started with
 ``spawn`` (no fork of a running event loop and its threads) and warmed up by a first pitch, so
 the numba kernels and the scene are compiled before the first player waits on them. The warming
 runs in the background (:meth:`PhysicsPool.start` does not wait for it unless told to): the server
