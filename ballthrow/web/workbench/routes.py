@@ -27,7 +27,7 @@ from ...plugins import sports
 from ..context import Context
 from ..http import ApiError, check_keys, read_json
 from ..registry import APIS, PAGES, ApiGroup, Page
-from . import form, runner
+from . import form, randomness, runner
 
 DEFAULT = "paper-fig13"  # the page opens on the paper's first run
 
@@ -53,7 +53,7 @@ def config() -> dict[str, Any]:
                         "scene": scene_of(raw), "texts": form.texts_of(raw)})  # fmt: skip
     return {
         "groups": form.describe(), "presets": presets, "preset_groups": [list(g) for g in preset_groups()],
-        "default_preset": DEFAULT, "cli_default_preset": DEFAULT_PRESET,
+        "default_preset": DEFAULT, "randomness": randomness.config(), "cli_default_preset": DEFAULT_PRESET,
         "limits": {"ensemble": [1, runner.MAX_MEMBERS], "steps": runner.MAX_STEPS, "fan_steps": runner.MAX_FAN_STEPS},
     }  # fmt: skip
 
@@ -106,7 +106,7 @@ def routes(ctx: Context) -> list[BaseRoute]:
             chunks = [list(range(n))[k::workers] for k in range(workers)]
             parts = await asyncio.gather(*(ctx.physics.run(runner.fan, pitch, c) for c in chunks))
             members = sorted((m for part in parts for m in part), key=lambda m: m["member"])
-            out["ensemble"] = {"members": members, **runner.fan_stats(members)}
+            out["ensemble"] = {"members": members, "label": out.pop("fan_label"), **runner.fan_stats(members)}
         return JSONResponse(out)
 
     async def csv(request: Request) -> Response:

@@ -24,7 +24,7 @@ from ...pitch.schema import SECTIONS, from_dict
 from ...scene.registry import ARENAS
 from ...throw import Throw, throw
 from ..http import jsonable
-from . import form
+from . import form, randomness
 from .shapes import field_shapes
 
 MAX_STEPS = 20_000  # per run (the command line takes 10,000,000; a page is for looking at)
@@ -68,9 +68,10 @@ def validated(raw: dict[str, Any], members: int = 0) -> Pitch:
         e.field = "sim.timestep"
         raise e
     if members:
-        if not randomness(pitch):
+        if not is_random(pitch):
             raise _ensemble("this pitch has nothing random (model.noise is 0 and [scatter] is all 0): "
-                            "every realisation would be the same run")  # fmt: skip
+                            "every realisation would be the same run; give it a release scatter or gusts "
+                            "(the workbench's Randomness control)")  # fmt: skip
         if members * steps > MAX_FAN_STEPS:
             raise _ensemble(f"{members} realisations x {steps} steps is over the workbench's limit of "
                             f"{MAX_FAN_STEPS:,} steps (fewer realisations, or a longer sim.timestep)")  # fmt: skip
@@ -83,14 +84,15 @@ def _ensemble(msg: str) -> Refused:
     return e
 
 
-def randomness(p: Pitch) -> bool:
+def is_random(p: Pitch) -> bool:
     sc = p.scatter
     return bool(p.model.noise or sc.speed or sc.direction or sc.spin or sc.position)
 
 
 def check(raw: dict[str, Any]) -> dict[str, Any]:
     try:
-        return {"ok": True, "si": si_values(validated(raw))}
+        pitch = validated(raw)
+        return {"ok": True, "si": si_values(pitch), "randomness": randomness.describe(pitch)}
     except BallthrowError as e:
         return failure(e)
 
@@ -124,11 +126,12 @@ def run(raw: dict[str, Any], members: int = 0) -> dict[str, Any]:
         "verdicts": verdicts(thrown), "si": si_values(pitch), "shapes": field_shapes(pitch),
         "has_zone": has_zone(pitch), "ground": ARENAS.get(pitch.scene).ground, "ball_radius": pitch.ball.radius,
         "slowmo": ARENAS.get(pitch.scene).slowmo, "ball_scale": ARENAS.get(pitch.scene).ball_scale,
-        "seed": pitch.sim.seed, "pitch": pitch,
+        "seed": pitch.sim.seed, "pitch": pitch, "randomness": randomness.describe(pitch),
     }  # fmt: skip
     if members:
         quiet = pitch.replace(model=dataclasses.replace(pitch.model, noise=0.0))
         out["noiseless"] = columns(throw(quiet).trajectory)
+        out["fan_label"] = randomness.fan_label(pitch, members)
     out["seconds"] = time.perf_counter() - started
     return out
 
