@@ -8,6 +8,7 @@ import { View3D } from "./anim.js";
 import { encode, decode } from "./state.js";
 import { saveBlob } from "./plot.js";
 import { numbers } from "./numbers.js";
+import { Randomness } from "./randomness.js";
 import { request } from "/static/common/page.js";
 
 const $ = (id) => document.getElementById(id);
@@ -15,7 +16,7 @@ const PALETTE = ["#1f77b4", "#ff7f0e", "#9467bd", "#8c564b", "#e377c2", "#17becf
 const SPEEDS = [0.01, 0.02, 0.05, 0.1, 0.125, 0.25, 0.5, 1, 2, 5, 10, 20];
 const LOW = new URLSearchParams(location.search).get("quality") === "low";
 
-const state = { config: null, preset: "", runs: [], current: null, settings: null, busy: false, pending: false, n: 0, si: null };
+const state = { config: null, preset: "", runs: [], current: null, settings: null, busy: false, pending: false, n: 0, si: null, note: "" };
 const wb = window.workbench = { ready: false, state, errors: [], runs: () => state.runs, current: () => state.current };
 
 function status(text, kind = "") {
@@ -34,6 +35,11 @@ function banner(text) {
 
 function failed(e, what) {
   wb.errors.push({ field: e.field ?? null, error: e.message, status: e.status ?? null });
+  if (e.field === "ensemble" && /nothing random/.test(e.message)) { // not a mistake: a choice to offer
+    offer("fan");
+    status("no fan: this pitch has nothing random; pick a randomness above", "error");
+    return;
+  }
   $("ens-n").classList.toggle("invalid", e.field === "ensemble");
   const marked = e.field && e.field !== "ensemble" && form.mark(e.field, e.message);
   if (!marked) banner(e.message);
@@ -81,7 +87,8 @@ async function run() {
   if (state.busy) { state.pending = true; return; }
   state.busy = true;
   document.body.classList.add("busy");
-  const texts = form.texts(), n = ensemble();
+  const texts = form.texts(), n = ensemble(), note = state.note;
+  state.note = "";
   status(n ? `running ${n + 1} simulations …` : "running …", "busy");
   const started = performance.now();
   try {
@@ -96,10 +103,13 @@ async function run() {
     state.current = r;
     form.showSI(result.si, result.model);
     state.si = result.si;
+    rand.show(result.randomness, result.seed);
+    offer(null);
     await redraw(true);
     updateURL();
     const ms = performance.now() - started;
-    status(`ran ${result.name}: ${result.columns.t.length - 1} steps, seed ${result.seed}${n ? `, ${n} realisations` : ""} · ${(result.seconds * 1000).toFixed(0)} ms of physics, ${ms.toFixed(0)} ms in all`, "ok");
+    const what = result.ensemble ? result.ensemble.label : `seed ${result.seed}`;
+    status(`${note ? note + " · " : ""}ran ${result.name}: ${result.columns.t.length - 1} steps, ${what} · ${(result.seconds * 1000).toFixed(0)} ms of physics, ${ms.toFixed(0)} ms in all`, "ok");
   } catch (e) {
     failed(e, "not run");
   } finally {
@@ -116,6 +126,8 @@ async function redraw(restart = false) {
   numbers(cur, state.runs, { remove: removeRun });
   if (!cur) return;
   $("run-name").textContent = `${cur.result.name} · ${cur.result.scene} scene · ${cur.result.model} model`;
+  const fan = cur.result.ensemble?.label || ""; // a fan says it is one: on the plots, the animation, the result
+  document.querySelectorAll(".fan-label").forEach((el) => { el.textContent = fan; el.title = fan; });
   if (restart) {
     await view.show(cur, state.runs.filter((r) => r !== cur));
     fillCameras();
@@ -138,11 +150,72 @@ function clearRuns() {
   status("cleared the earlier runs", "ok");
 }
 
-async function newSeed() {
-  const seed = Math.floor(Math.random() * 2 ** 31);
-  form.set("sim.seed", String(seed));
+// ------------------------------------------------------------------ randomness and seeds
+async function fresh() { // what is random in the pitch as the fields are now (not as of the last check)
+  try {
+    const out = await request("POST", "/api/workbench/check", { pitch: form.texts() });
+    rand.show(out.randomness, out.si["sim.seed"]);
+    return out.randomness;
+  } catch { return rand.now; }
+}
+
+// the seed only matters where something is random; the release scatter only in a fan
+async function reseed(same) {
+  const r = await fresh();
+  if (!r || !r.random) {
+    offer("seed");
+    status(`nothing random to reseed: this pitch has no release scatter and no gusts${same ? " (it ran the same again)" : ""}; pick a randomness above`, "error");
+    if (same) { state.note = "nothing random to reseed"; await run(); status("nothing random to reseed: the same run again (pick a randomness above)", "error"); }
+    return;
+  }
+  const before = form.texts()["sim.seed"] || "0";
+  if (!same) form.set("sim.seed", String(Math.floor(Math.random() * 2 ** 31)));
+  const seed = form.texts()["sim.seed"];
+  let note = same ? `seed ${seed} again: the same draws, the same paths` : `new seed ${seed} (was ${before}): new draws of ${r.text}`;
+  if (!r.single && !ensemble()) { $("ens-on").checked = true; note += `; the release scatter shows in a fan: fan of ${ensemble()} turned on`; }
+  state.note = note;
   await run();
 }
+
+const newSeed = () => reseed(false);
+
+// a noiseless pitch: one click gives it the game's release scatter or the paper's gusts and runs the fan
+function offer(why) {
+  const box = $("rand-offer");
+  if (!why) { box.hidden = true; return; }
+  const lv = rand.gustLevel(), scat = rand.level_(rand.level === "custom" ? null : rand.level);
+  const first = rand.prefers(state.si);
+  box.querySelector(".otext").textContent = why === "fan"
+    ? "This pitch has nothing random: every member of a fan would be the same run. Run the fan with:"
+    : "Nothing random to reseed: the seed only drives the release scatter and the gusts. Give it:";
+  const bs = box.querySelector('[data-offer="scatter"]'), bg = box.querySelector('[data-offer="gusts"]');
+  bs.textContent = `the game's release scatter '${scat.name}'`;
+  bs.title = `[scatter] = ${Object.values(scat.scatter).filter(Boolean).join(", ")} (ballthrow play's '${scat.name}' level)`;
+  bg.textContent = `${first === "gusts" ? "the paper's" : "the game's"} gusts '${lv.name}' (γ = ${lv.gusts} ${rand.unit()})`;
+  bg.title = `model.noise = ${lv.gusts} ${rand.unit()}`;
+  bs.classList.toggle("primary", first === "scatter");
+  bg.classList.toggle("primary", first === "gusts");
+  box.insertBefore(first === "gusts" ? bg : bs, box.querySelector(".otext").nextSibling);
+  box.hidden = false;
+}
+
+function take(kind) {
+  offer(null);
+  if (kind === "close") return;
+  const level = kind === "gusts" ? rand.gustLevel().name : rand.level_(rand.level === "custom" ? null : rand.level).name;
+  rand.level = level;
+  rand.apply(kind, level);
+  $("ens-on").checked = true;
+  state.note = `${kind === "gusts" ? "gusts" : "release scatter"} '${level}' on`;
+  run();
+}
+
+function randRun({ mode }) {
+  if (mode && MODE_SCATTER.has(mode) && !ensemble()) { $("ens-on").checked = true; state.note = `the release scatter shows in a fan: fan of ${ensemble()} turned on`; }
+  changed();
+  run();
+}
+const MODE_SCATTER = new Set(["scatter", "both"]);
 
 // ------------------------------------------------------------------ live checks
 let checkTimer = null, checkSeq = 0;
@@ -155,6 +228,7 @@ function changed() { // the URL follows the runs (and the link button), not ever
       if (seq !== checkSeq) return;
       state.si = out.si;
       form.showSI(out.si, out.si["model.name"]);
+      rand.show(out.randomness, out.si["sim.seed"]);
       form.clearErrors();
       kSteps();
     } catch (e) {
@@ -224,7 +298,7 @@ function onTime(t, p) {
 }
 
 // ------------------------------------------------------------------ start
-let form, figures, view;
+let form, figures, view, rand;
 
 async function start() {
   const config = await request("GET", "/api/workbench/config");
@@ -233,6 +307,8 @@ async function start() {
   for (const g of config.groups) for (const f of g.fields) kinds[f.key] = f.kind;
   form = new Form($("form"), config.groups, { onChange: changed, onSubmit: run });
   wb.form = form;
+  rand = new Randomness(config.randomness, form, { onChange: changed, onRun: randRun });
+  wb.randomness = rand;
   const h = form.fields["sim.timestep"];
   if (h) {
     const k = document.createElement("span");
@@ -244,6 +320,7 @@ async function start() {
       if (K >= 1) { form.set("sim.timestep", `${+(tmax / K).toPrecision(12)} s`); changed(); }
     });
   }
+  document.querySelectorAll(".card h2 small").forEach((el) => { el.title = el.textContent; }); // cut to one line: all of it on hover
   const sel = $("preset");
   const none = document.createElement("option"); none.value = ""; none.textContent = "(none: the defaults)"; sel.appendChild(none);
   for (const [gid, title] of config.preset_groups) {
@@ -272,7 +349,9 @@ async function start() {
     run();
   });
   $("run").addEventListener("click", run);
-  $("again").addEventListener("click", run);
+  $("again").addEventListener("click", () => reseed(true));
+  document.querySelectorAll("#rand-offer button").forEach((b) => b.addEventListener("click", () => take(b.dataset.offer)));
+  $("ens-on").addEventListener("change", (e) => { if (e.target.checked && rand.now && !rand.now.random) offer("fan"); else if (!e.target.checked) offer(null); });
   $("newseed").addEventListener("click", newSeed);
   $("clear").addEventListener("click", clearRuns);
   $("ens-n").addEventListener("input", () => $("ens-n").classList.remove("invalid"));

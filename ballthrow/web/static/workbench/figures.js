@@ -61,7 +61,7 @@ export class Figures {
         series.push({ id: `run-norm-${c.id}`, group: "norm", label: `|${c.sym}|`, x: r.columns.t, y: norm(r.columns, ...c.cols), color: "#374151", width: w * 0.8, hover: true });
         legend.push({ label: `|${c.sym}|`, color: "#374151", group: "norm" });
       }
-      if (ens) legend.push({ label: `${ens.n} realisations`, color: "#9ca3af", group: "fan" });
+      if (ens) legend.push({ label: `fan of ${ens.n}`, title: ens.label, color: "#9ca3af", group: "fan" });
       plot.set({ series, legend, vlines: settings.events ? eventLines(r) : [] });
     }
     for (const p of PLANES) {
@@ -88,7 +88,7 @@ export class Figures {
       const keep = settings.field && shapes.length ? fieldKeep(p.id, r) : [];
       const legend = [{ label: current.label, color: current.color, group: "run" }];
       if (runs.length > 1) legend.push({ label: `${runs.length - 1} earlier`, color: "#9ca3af", group: "runs" });
-      if (ens) legend.push({ label: `fan of ${ens.n}`, color: "#9ca3af", group: "fan" });
+      if (ens) legend.push({ label: `fan of ${ens.n}`, title: ens.label, color: "#9ca3af", group: "fan" });
       plot.set({ series, markers, shapes, keep, legend });
     }
   }

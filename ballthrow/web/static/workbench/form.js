@@ -28,8 +28,10 @@ export class Form {
       host.appendChild(d);
     }
     host.addEventListener("keydown", (e) => {
-      if (e.key === "Enter" && !e.shiftKey && e.target.matches("input, select")) { e.preventDefault(); onSubmit(); }
+      if (e.key === "Enter" && !e.shiftKey && e.target.matches("input, select, textarea")) { e.preventDefault(); onSubmit(); }
     });
+    host.addEventListener("toggle", () => this.fit(), true); // an opened group's fields get their sizes
+    new ResizeObserver(() => this.fit()).observe(host);
   }
 
   field(spec) {
@@ -83,10 +85,15 @@ export class Form {
         row.appendChild(l);
         inputs.push(cb);
       }
+    } else if (spec.kind === "text") { // a name or a line about the pitch: wrapped, as tall as its text
+      const inp = $el("textarea");
+      inp.id = id; inp.rows = 1; inp.placeholder = placeholder(0); inp.spellcheck = false;
+      inp.addEventListener("input", () => { inp.value = inp.value.replace(/\n/g, " "); this.grow(inp); });
+      row.appendChild(inp);
+      inputs.push(inp);
     } else {
       const inp = $el("input");
       inp.id = id; inp.placeholder = placeholder(0); inp.autocomplete = "off"; inp.spellcheck = false;
-      if (spec.kind === "text") inp.classList.add("wide");
       row.appendChild(inp);
       inputs.push(inp);
     }
@@ -99,7 +106,7 @@ export class Form {
     const f = { spec, root, inputs, si, msg, unitEl: row.querySelector(".unit") };
     this.fields[spec.key] = f;
     for (const inp of inputs) {
-      inp.addEventListener("input", () => { this.clearError(spec.key); this.onChange(spec.key); });
+      inp.addEventListener("input", () => { this.clearError(spec.key); this.fitField(f); this.onChange(spec.key); });
       inp.addEventListener("change", () => this.onChange(spec.key));
     }
     return root;
@@ -132,9 +139,24 @@ export class Form {
     for (const g of this.host.querySelectorAll("details.group")) {
       if ([...g.querySelectorAll(".field")].some((el) => texts[el.dataset.key] !== undefined && el.dataset.key !== "name" && el.dataset.key !== "description")) g.open = true;
     }
+    this.fit();
   }
 
-  set(key, text) { const f = this.fields[key]; if (f) f.inputs[0].value = text; }
+  set(key, text) { const f = this.fields[key]; if (f) { f.inputs[0].value = text; this.fitField(f); } }
+
+  // every value shown whole: a vector whose component overflows its third of the row gets one
+  // component a line; a text grows to its lines (fields in a closed group are sized on opening)
+  fit() { for (const f of Object.values(this.fields)) this.fitField(f); }
+
+  fitField(f) {
+    if (!f.root.offsetParent) return;
+    if (f.spec.kind in VECTOR) {
+      f.root.classList.remove("stacked");
+      if (f.inputs.some((i) => i.scrollWidth > i.clientWidth)) f.root.classList.add("stacked");
+    } else if (f.spec.kind === "text") this.grow(f.inputs[0]);
+  }
+
+  grow(t) { if (t.offsetParent) { t.style.height = "auto"; t.style.height = `${t.scrollHeight + 2}px`; } }
 
   clearError(key) {
     const f = this.fields[key];

@@ -97,7 +97,8 @@ function runList(current, runs, remove) {
     li.dataset.run = r.id;
     li.innerHTML = `<i></i><span></span>`;
     li.querySelector("i").style.background = r.color;
-    li.querySelector("span").textContent = r.label;
+    li.querySelector("span").textContent = r.label + (r.result.ensemble ? ` · ${r.result.ensemble.label}` : "");
+    li.title = li.querySelector("span").textContent;
     if (r !== current) {
       const x = document.createElement("button");
       x.textContent = "×"; x.title = "remove this overlay";

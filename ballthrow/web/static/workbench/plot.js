@@ -91,9 +91,10 @@ export class Plot {
       const s = document.createElement("span");
       s.className = "item" + (this.hidden.has(l.group) ? " off" : "");
       s.dataset.group = l.group;
-      s.title = "show or hide";
-      s.innerHTML = `<i style="background:${l.color}"></i>`;
-      s.append(l.label);
+      s.title = `${l.title || l.label} (click: show or hide)`;
+      s.innerHTML = `<i style="background:${l.color}"></i><span></span>`;
+      s.querySelector("span").textContent = l.label;
+      s.style.flex = l.label.length > 10 ? "0 1 auto" : "none"; // only a long label gives way (to "…")
       this.legendEl.appendChild(s);
     }
     this.render();
