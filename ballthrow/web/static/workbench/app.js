@@ -168,9 +168,10 @@ async function reseed(same) {
     if (same) { state.note = "nothing random to reseed"; await run(); status("nothing random to reseed: the same run again (pick a randomness above)", "error"); }
     return;
   }
-  const before = form.texts()["sim.seed"] || "0";
+  const seedNow = () => form.texts()["sim.seed"] || String(state.si?.["sim.seed"] ?? 0); // an empty field: the default's
+  const before = seedNow();
   if (!same) form.set("sim.seed", String(Math.floor(Math.random() * 2 ** 31)));
-  const seed = form.texts()["sim.seed"];
+  const seed = seedNow();
   let note = same ? `seed ${seed} again: the same draws, the same paths` : `new seed ${seed} (was ${before}): new draws of ${r.text}`;
   if (!r.single && !ensemble()) { $("ens-on").checked = true; note += `; the release scatter shows in a fan: fan of ${ensemble()} turned on`; }
   state.note = note;
