@@ -162,10 +162,10 @@ async function fresh() { // what is random in the pitch as the fields are now (n
 // the seed only matters where something is random; the release scatter only in a fan
 async function reseed(same) {
   const r = await fresh();
-  if (!r || !r.random) {
+  if (!r || !r.random) { // Same seed still runs (it is "run again"); New seed has nothing to change
+    if (same) await run();
     offer("seed");
-    status(`nothing random to reseed: this pitch has no release scatter and no gusts${same ? " (it ran the same again)" : ""}; pick a randomness above`, "error");
-    if (same) { state.note = "nothing random to reseed"; await run(); status("nothing random to reseed: the same run again (pick a randomness above)", "error"); }
+    status(`nothing random to reseed: this pitch has no release scatter and no gusts${same ? ", so it ran the same again" : ""}; pick a randomness above`, "error");
     return;
   }
   const seedNow = () => form.texts()["sim.seed"] || String(state.si?.["sim.seed"] ?? 0); // an empty field: the default's
