@@ -81,24 +81,28 @@ def test_a_noiseless_paper_run_has_nothing_to_reseed_and_offers_the_papers_gusts
     offer.wait_for(state="visible")
     assert "nothing random to reseed" in page.locator("#status").inner_text()
     assert page.evaluate("window.workbench.state.n") == 1 and page.locator('[id="f-sim.seed"]').input_value() == seed_before
+    page.locator("#again").click()  # Same seed runs again, and says why nothing changed
+    wait_run(page, 2)
+    page.wait_for_function("document.getElementById('status').textContent.includes('nothing random to reseed')")
+    assert offer.is_visible() and page.locator("#banner").is_hidden()
     gusts = offer.locator('[data-offer="gusts"]')  # a paper pitch: the paper's gusts come first
     assert "primary" in gusts.get_attribute("class") and "the paper's gusts 'normal'" in gusts.inner_text()
     gusts.click()
-    wait_run(page, 2)
+    wait_run(page, 3)
     assert current(page, "ensemble.label") == "fan of 8, gusts 'normal' (γ = 0.03 N), seed 0"
     assert page.evaluate("window.workbench.state.si['model.noise']") == pytest.approx(DIFFICULTIES["normal"].gusts)
     assert page.locator("#rand-gamma").input_value() == "0.03" and page.locator("#rand-gamma-unit").inner_text() == "N"
     # the bar's mode: both, at the windy level, written into the fields and run
     page.locator("#rand-level").select_option("windy")
-    wait_run(page, 3)
-    page.locator("#rand-mode").select_option("both")
     wait_run(page, 4)
+    page.locator("#rand-mode").select_option("both")
+    wait_run(page, 5)
     assert current(page, "randomness.text") == "release scatter 'windy' and gusts 'windy' (γ = 0.1 N)"
     assert current(page, "ensemble.label").startswith("fan of 8, release scatter 'windy' and gusts 'windy'")
     errors = page.evaluate("window.workbench.errors.length")
     page.locator("#rand-mode").select_option("off")  # the fan still ticked: nothing random, so the offer, not an error
     page.wait_for_function(f"window.workbench.errors.length > {errors} && !window.workbench.state.busy", timeout=120_000)
-    assert page.evaluate("window.workbench.errors.at(-1).field") == "ensemble" and page.evaluate("window.workbench.state.n") == 4
+    assert page.evaluate("window.workbench.errors.at(-1).field") == "ensemble" and page.evaluate("window.workbench.state.n") == 5
     assert offer.is_visible() and page.locator("#banner").is_hidden()
     assert "invalid" not in (page.locator("#ens-n").get_attribute("class") or "")
     assert "nothing random" in page.locator("#rand-now").inner_text()
