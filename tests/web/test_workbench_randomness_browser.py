@@ -69,6 +69,12 @@ def test_a_noiseless_preset_offers_the_games_release_scatter_and_runs_the_fan(se
     assert current(page, "ensemble.members.map(m => m.end)") != first  # something visible changed: the fan
     assert current(page, "ensemble.label") == f"fan of 8, release scatter 'normal', seed {seed}"
     assert f"new seed {seed}" in page.locator("#status").inner_text()
+    # a single run ignores the release scatter: New seed without the fan turns the fan on, where it shows
+    page.locator("#ens-on").uncheck()
+    page.locator("#newseed").click()
+    wait_run(page, 5)
+    assert page.locator("#ens-on").is_checked() and current(page, "ensemble.n") == 8
+    assert "fan of 8 turned on" in page.locator("#status").inner_text()
     assert [p for p in problems if "status of 400" not in p] == []
     page.close()
 
