@@ -102,12 +102,15 @@ def test_a_sport_imports_no_other_sport(sport):
 
 def test_cricket_is_named_once_outside_its_package():
     """The third sport proves the core: outside its package (and its tests and docs) the only line
-    that names it is its entry point's registration."""
+    that names it is its entry point's registration. The docs site's content lists count as docs:
+    the gallery's pictures and the README's section titles name every sport, as the pages do."""
     repo = ROOT.parent
+    docs_lists = {repo / "scripts/gallery.py", repo / "scripts/split_readme.py"}
     files = [p for p in (*repo.joinpath("ballthrow").rglob("*"), *repo.joinpath("models").rglob("*"),
                          *repo.joinpath("benchmarks").rglob("*"), *repo.joinpath("scripts").rglob("*"),
                          repo / "pyproject.toml", repo / "Makefile", *repo.joinpath(".ci").rglob("*"))
-             if p.is_file() and "cricket" not in p.relative_to(repo).parts[:2] and p.suffix != ".pyc"]  # fmt: skip
+             if p.is_file() and "cricket" not in p.relative_to(repo).parts[:2] and p.suffix != ".pyc"
+             and p not in docs_lists]  # fmt: skip
     hits = [(str(p.relative_to(repo)), line) for p in files
             for line in p.read_text(encoding="utf-8", errors="ignore").splitlines() if "cricket" in line.lower()]  # fmt: skip
     assert hits == [("pyproject.toml", 'cricket = "ballthrow.cricket.sport:SPORT"')]
