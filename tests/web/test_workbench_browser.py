@@ -5,6 +5,7 @@ with the command line's message and changes nothing, the downloads round-trip th
 `ballthrow simulate`, a link reproduces the run, the fan repeats with its seed."""
 
 import json
+import re
 import xml.etree.ElementTree as ET
 
 import numpy as np
@@ -246,6 +247,9 @@ def test_the_command_lines_link_opens_its_pitch(server, browser, capsys):
     assert page.evaluate("window.workbench.current().result.summary") == want
     call = page.locator('#verdict .call[data-judge="umpire"]')
     assert call.inner_text().startswith(f"umpire: {want['call'].upper()}")
+    # a call is styled as a call, not as an error (red is the refused field's colour)
+    r, g, b = (int(x) for x in re.findall(r"\d+", call.evaluate("e => getComputedStyle(e).color"))[:3])
+    assert not (r > g + 60 and r > b + 60), f"the call is drawn red: rgb({r}, {g}, {b})"
     ivb = page.locator('#numbers td[data-key="movement.induced_vertical_break_in"]')
     assert json.loads(ivb.get_attribute("data-value")) == want["movement"]["induced_vertical_break_in"]
     assert ivb.inner_text() == f"{want['movement']['induced_vertical_break_in']:+.1f} in"
