@@ -265,8 +265,35 @@ class BallEnv(gym.Env):
         return a
 
 
-def finite_box(n: int) -> gym.spaces.Box:
-    return gym.spaces.Box(-np.inf, np.inf, shape=(n,), dtype=np.float64)
+# The observation's bounds (finite, so that check_env is content and a learner can scale inputs).
+# Each is a bound the physics cannot pass, not a clip: nothing is clipped, and the tests check
+# that scripted and random-action episodes stay inside.
+POSITION_LIMIT = 1.0e3  # m: no ball gets this far from the origin (80 m/s, faster than any ball here, for the longest episode, 12 s, is 960 m)
+JOINT_SLACK = 0.1  # m or rad beyond a limited joint's range (MuJoCo's soft limits give way by millimetres)
+SPEED_MARGIN = 3.0  # x a motor's top speed: a driven joint's speed bound (the motors stop pushing at 1x; an impact adds a fraction)
+
+
+def observation_box(head_low: Sequence[float], head_high: Sequence[float], duration: float, timestep: float) -> gym.spaces.Box:
+    """The observation space: the env's own head (its low and high bounds), then the count of
+    tracker samples delivered (0 .. TRACK), then the TRACK rows (age 0 .. the episode's length,
+    a position within :data:`POSITION_LIMIT` of the origin on each axis)."""
+    t_max = duration + timestep  # the last step's time, with room for the sum of the steps' rounding
+    row_lo, row_hi = [0.0] + [-POSITION_LIMIT] * 3, [t_max] + [POSITION_LIMIT] * 3
+    lo = np.array([*head_low, 0.0, *row_lo * TRACK], dtype=np.float64)
+    hi = np.array([*head_high, float(TRACK), *row_hi * TRACK], dtype=np.float64)
+    return gym.spaces.Box(lo, hi, dtype=np.float64)
+
+
+def joint_bounds(ranges: np.ndarray, limited: np.ndarray, vmax: np.ndarray, start: np.ndarray,
+                 duration: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:  # fmt: skip
+    """Bounds of driven joints' positions (low, high) and speeds (``SPEED_MARGIN`` x top speed): a
+    limited joint's range widened by :data:`JOINT_SLACK`; an unlimited one (the bat's swing) within
+    how far its speed bound takes it from where it starts in the episode's length."""
+    vbound = SPEED_MARGIN * np.asarray(vmax, dtype=float)
+    reach = np.abs(np.asarray(start, dtype=float)) + vbound * duration + JOINT_SLACK
+    lo = np.where(limited, ranges[:, 0] - JOINT_SLACK, -reach)
+    hi = np.where(limited, ranges[:, 1] + JOINT_SLACK, reach)
+    return lo, hi, vbound
 
 
 def unit_box(n: int) -> gym.spaces.Box:

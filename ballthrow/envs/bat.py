@@ -36,7 +36,7 @@ from ..robots.actuation import Drive
 from ..robots.batter import ACCEL, COCK, KD, MARGIN, PREFIX, Geometry
 from ..robots.tracker import Tracker
 from ..units import MPS_TO_MPH
-from .base import TRACK, ActionController, BallEnv, TrackView, finite_box, unit_box, velocity_loop
+from .base import TRACK, ActionController, BallEnv, TrackView, joint_bounds, observation_box, unit_box, velocity_loop
 from .catch import KV, robot_pitch
 
 JOINTS = ("reach", "lift", "tilt", "swing")
@@ -93,7 +93,6 @@ class BatEnv(BallEnv):
         super().__init__(p, render_mode, camera, size)
         self.difficulty = difficulty
         self.action_space = unit_box(4)
-        self.observation_space = finite_box(OBS_SIZE)
         model = self.scene.model
         drive = Drive(model, [PREFIX + n for n in JOINTS])
         r = self.pitch.robots
@@ -101,6 +100,11 @@ class BatEnv(BallEnv):
         theta_c = math.radians(r.swing_aim)
         cocked = theta_c - COCK
         self.stance = (math.radians(r.attack_angle), cocked if self.hand > 0 else math.pi - cocked)
+        # bounds: the joints' (the swing, unlimited, within its speed bound's reach of its cocked stance)
+        limited = model.jnt_limited[[model.joint(PREFIX + n).id for n in JOINTS]].astype(bool)
+        lo, hi, vb = joint_bounds(drive.range, limited, drive.vmax, np.array([0.0, 0.0, *self.stance]), self.pitch.sim.duration)
+        T = self.pitch.sim.duration
+        self.observation_space = observation_box([0.0, *lo, *-vb], [T + self.h, *hi, *vb], T, self.h)
         data = mujoco.MjData(model)
         mujoco.mj_kinematics(model, data)
         self.robot_info = {  # what the robot knows of itself (never of the ball)

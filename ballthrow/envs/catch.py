@@ -30,6 +30,7 @@ import dataclasses
 from collections.abc import Sequence
 from typing import Any
 
+import gymnasium as gym
 import mujoco
 import numpy as np
 
@@ -40,7 +41,17 @@ from ..robots.actuation import Drive
 from ..robots.catcher import ACCEL, MARGIN, PREFIX
 from ..robots.tracker import Tracker
 from ..robots.trials import with_robot
-from .base import TRACK, ActionController, BallEnv, TrackView, check_choice, finite_box, unit_box, velocity_loop
+from .base import (
+    TRACK,
+    ActionController,
+    BallEnv,
+    TrackView,
+    check_choice,
+    joint_bounds,
+    observation_box,
+    unit_box,
+    velocity_loop,
+)
 
 AXES = ("x", "z", "y")
 KV = 60.0  # 1/s: the velocity loop's gain (the scripted servo's)
@@ -96,10 +107,10 @@ class CatchEnv(BallEnv):
                          render_mode, camera, size)  # fmt: skip
         self.difficulty = difficulty
         self.action_space = unit_box(3)
-        self.observation_space = finite_box(OBS_SIZE)
         model = self.scene.model
         self._pocket = model.site(PREFIX + "pocket").id
         drive = Drive(model, [PREFIX + a for a in AXES])
+        self.observation_space = self._space(model, drive)
         r = self.pitch.robots
         self.robot_info = {  # what the robot knows of itself (never of the ball)
             "axes": AXES, "vmax": drive.vmax.copy(), "accel": np.array([ACCEL[a] for a in AXES]),
@@ -107,6 +118,21 @@ class CatchEnv(BallEnv):
             "tracker_rate": r.tracker_rate, "tracker_noise": r.tracker_noise, "tracker_latency": r.tracker_latency,
             "gravity": self.pitch.model.gravity,
         }  # fmt: skip
+
+    def _space(self, model: mujoco.MjModel, drive: Drive) -> gym.spaces.Box:
+        """The observation's bounds (:func:`observation_box`): the joints' (:func:`joint_bounds`),
+        and the pocket's, its position at the joints' zero moved by their bounds (the axes move
+        it along world x, z and y)."""
+        limited = model.jnt_limited[[model.joint(PREFIX + a).id for a in AXES]].astype(bool)
+        lo, hi, vb = joint_bounds(drive.range, limited, drive.vmax, np.zeros(3), self.pitch.sim.duration)
+        data = mujoco.MjData(model)
+        data.qpos[drive.qadr] = 0.0
+        mujoco.mj_kinematics(model, data)
+        home = data.site_xpos[self._pocket].copy()
+        order = [0, 2, 1]  # world x, y, z of the pocket <- axes x, y (index 2), z (index 1)
+        p_lo, p_hi = home + lo[order], home + hi[order]
+        t_hi = self.pitch.sim.duration + self.h
+        return observation_box([0.0, *lo, *-vb, *p_lo], [t_hi, *hi, *vb, *p_hi], self.pitch.sim.duration, self.h)
 
     def _new_view(self) -> None:
         self._obs = np.zeros(OBS_SIZE)

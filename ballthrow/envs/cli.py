@@ -11,7 +11,7 @@ from typing import Any
 
 from ..cli.app import command
 from ..errors import InputError, UnknownNameError
-from ..outputs import check_writable
+from ..outputs import atomic_path, check_writable
 from ..units import to_si
 
 KINDS = ("catch", "bat", "keeper")  # ballthrow.envs.evaluate.KINDS (not imported here: `ballthrow --help` needs no gymnasium)
@@ -62,13 +62,15 @@ def _setup_train(p: argparse.ArgumentParser) -> None:
     p.add_argument("--episodes", type=int, default=1024, help="training episodes in all (default 1024)")
     p.add_argument("--popsize", type=int, default=8, help="CMA-ES candidates per generation (default 8)")
     p.add_argument("--batch", type=int, default=8, help="episodes per candidate per generation (default 8)")
+    p.add_argument("--grid-batch", type=int, default=None,
+                   help="catch: episodes each point of the settle x give grid plays before CMA-ES (default 48; 0: CMA-ES from the scripted policy)")  # fmt: skip
     p.add_argument("--out", required=True, help="the policy file to write (.npz); its learning curve goes beside it (.png)")
     p.add_argument("--json", action="store_true", help="print the result as JSON")
 
 
 @command("train", _setup_train)
 def cmd_train(args: argparse.Namespace) -> int:
-    """Train a policy for an env with CMA-ES (from the scripted one); write it and its learning curve."""
+    """Train a policy for an env with CMA-ES (from the scripted one; the catcher: from a grid's best point); write it and its learning curve."""
     from .evaluate import check_count  # reason: gymnasium and cma (the 'rl' extra) only when a command runs
     from .train import plot_curve, save, train  # reason: as above
 
@@ -84,17 +86,19 @@ def cmd_train(args: argparse.Namespace) -> int:
     check_writable(curve)
     kw = env_kwargs(args)
     log = (lambda s: print(s, file=sys.stderr)) if not args.json else None
-    result = train(args.env, args.episodes, args.seed, kw, args.popsize, args.batch, workers=args.workers, log=log)
+    result = train(args.env, args.episodes, args.seed, kw, args.popsize, args.batch, workers=args.workers, log=log,
+                   grid_batch=args.grid_batch)
     save(result, out)
     plot_curve(result, curve)
     c = result["curve"]
     shown = {"policy": str(out), "curve": str(curve), "env": args.env, "env_kwargs": kw, "seed": args.seed,
-             "episodes": result["episodes"], "wall_time_s": result["wall_time_s"],
+             "episodes": result["episodes"], "method": result["method"], "grid": result["grid"], "wall_time_s": result["wall_time_s"],
              "params": dict(zip(result["names"], result["params"].tolist(), strict=True)),
              "first_generation_reward": c["mean_reward"][0], "last_generation_reward": c["mean_reward"][-1]}  # fmt: skip
     if args.json:
         print(json.dumps(shown, indent=2))
         return 0
+    print(f"method     {result['method']}")
     print(f"train      {args.env}: {result['episodes']} episodes in {result['wall_time_s']:.0f} s (seed {args.seed}); "
           f"candidates' mean reward {c['mean_reward'][0]:.3f} -> {c['mean_reward'][-1]:.3f}")  # fmt: skip
     print("params     " + ", ".join(f"{k} {v:+.3f}" for k, v in shown["params"].items()))
@@ -108,6 +112,8 @@ def _setup_evaluate(p: argparse.ArgumentParser) -> None:
     p.add_argument("-n", type=int, default=1000, help="episodes (default 1000)")
     p.add_argument("--engine-baseline", action="store_true",
                    help="keeper: also play each kick against the engine's own reading keeper (true state)")  # fmt: skip
+    p.add_argument("--rows", default=None,
+                   help="also write every episode's row (its index, reward and the env's info) to this JSON file, for paired comparisons")  # fmt: skip
     p.add_argument("--json", action="store_true", help="print the summary as JSON")
 
 
@@ -128,10 +134,15 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
         trained = load(args.policy, args.env)
         params, source = trained["params"], args.policy
         kw = {**trained["env_kwargs"], **kw}  # the env it was trained in, unless a flag says otherwise
+    if args.rows is not None:
+        check_writable(args.rows)
     t0 = time.perf_counter()
     with tqdm(total=args.n, unit="episode", disable=not sys.stderr.isatty(), file=sys.stderr) as bar:
         rows = episodes(args.env, params, args.n, args.seed, kw, args.workers, args.engine_baseline, progress=bar.update)
     s = summary(args.env, rows) | {"policy": source, "env_kwargs": kw, "seed": args.seed, "seconds": time.perf_counter() - t0}
+    if args.rows is not None:
+        with atomic_path(args.rows) as tmp:
+            Path(tmp).write_text(json.dumps({"summary": s, "rows": rows}, indent=1))
     if args.json:
         print(json.dumps(s, indent=2))
         return 0

@@ -44,7 +44,7 @@ from ..soccer import geometry as geo
 from ..soccer.keeper import JOINTS, KEEPER, READY, STRETCH
 from ..soccer.kick import kick_spin
 from ..units import MPS_TO_KMH
-from .base import TRACK, ActionController, BallEnv, TrackView, finite_box
+from .base import TRACK, ActionController, BallEnv, TrackView, observation_box
 
 AIM_X, AIM_Z = (-3.2, 3.2), (0.3, 2.1)  # m
 SPEED = (70.0 / MPS_TO_KMH, 110.0 / MPS_TO_KMH)
@@ -121,7 +121,12 @@ class KeeperEnv(BallEnv):
         super().__init__(p, render_mode, camera, size)
         self.tracker_spec = (TRACKER[0], float(tracker_noise), float(tracker_latency))
         self.action_space = gym.spaces.Discrete(1 + len(geo.PANELS))
-        self.observation_space = finite_box(OBS_SIZE)
+        # bounds: a dive moves each joint on a smoothstep from READY to its stretch, never beyond
+        ends = np.vstack([READY, STRETCH])
+        T, slack = p.sim.duration, 1e-9
+        self.observation_space = observation_box([0.0, 0.0, -1.0, 0.0, *(ends.min(axis=0) - slack)],
+                                                 [T + self.h, 1.0, len(geo.PANELS) - 1.0, T + self.h, *(ends.max(axis=0) + slack)],
+                                                 T, self.h)  # fmt: skip
         self.robot_info = {
             "panels": geo.PANELS, "dive_time": p.keeper.dive_time, "reaction_time": p.keeper.reaction_time,
             "tracker_rate": TRACKER[0], "tracker_noise": float(tracker_noise), "tracker_latency": float(tracker_latency),

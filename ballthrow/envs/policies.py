@@ -64,6 +64,7 @@ class Policy:
 
     kind = ""
     n_params = 0
+    GRID: dict[str, tuple[float, ...]] = {}  # parameters a coarse grid tries before CMA-ES (none: CMA-ES from zero)
 
     def __init__(self, env: Any, params: np.ndarray | None = None):
         self.info = env.unwrapped.robot_info
@@ -86,13 +87,17 @@ class CatcherPolicy(Policy):
     n_params = 9
     # what one unit of each parameter means: prior mean accel (m/s^2, x y z), log prior sd, aim (m, x z),
     # recency of the fit's weights (1/s, clipped at 0), settle: the target is frozen this long before
-    # the forecast arrival (s, clipped at 0) so the mitt is at rest when the ball comes
     # the forecast arrival (s, clipped at 0) so the mitt is at rest when the ball comes; give: from the
     # settle window on and for GIVE s after the arrival the mitt moves with this fraction of the
     # ball's forecast velocity across the plane (x, z), as a catcher's hand gives with the ball
     SCALE = np.array([5.0, 5.0, 5.0, 1.0, 0.03, 0.03, 5.0, 0.03, 0.5])
     NAMES = ("prior_ax", "prior_ay", "prior_az", "log_prior_sd", "aim_dx", "aim_dz", "recency", "settle", "give")
     GIVE = 0.05  # s
+    # `ballthrow train catch` first tries this coarse grid (in parameter units: settle 0, 20, 40,
+    # 60 ms; give 0, 0.5, 1 of the ball's velocity), every point on the same episodes, then starts
+    # CMA-ES at the best point: at a long latency the gain is in settle and give together, a ridge
+    # too narrow for CMA-ES from zero to find through the noise of small batches
+    GRID = {"settle": (0.0, 2 / 3, 4 / 3, 2.0), "give": (0.0, 1.0, 2.0)}
 
     def reset(self) -> None:
         self.target: np.ndarray | None = None

@@ -2,6 +2,8 @@
 that the scripted controllers played as observation-only policies through an env give exactly the
 runs ``simulate`` gives them (so an episode is the project's own pitch, ruled by its own judges)."""
 
+import warnings
+
 import gymnasium as gym
 import numpy as np
 import pytest
@@ -35,9 +37,40 @@ def catch_env():
 
 
 @pytest.mark.parametrize("env_id", IDS)
-def test_each_env_passes_gymnasiums_env_checker(env_id):
+def test_each_env_passes_gymnasiums_env_checker_without_a_warning(env_id):
     env = gym.make(env_id)
-    check_env(env.unwrapped, skip_render_check=True)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")  # a warning (e.g. infinite observation bounds) fails the test
+        check_env(env.unwrapped, skip_render_check=True)
+    env.close()
+    box = env.observation_space
+    assert np.all(np.isfinite(box.low)) and np.all(np.isfinite(box.high)) and np.all(box.low < box.high)
+
+
+POLICY = {"ballthrow/Catch-v0": CatcherPolicy, "ballthrow/Bat-v0": BatterPolicy, "ballthrow/Keeper-v0": KeeperPolicy}
+
+
+@pytest.mark.parametrize("env_id", IDS)
+def test_scripted_and_random_episodes_stay_inside_the_observation_bounds(env_id):
+    env = gym.make(env_id).unwrapped
+    box = env.observation_space
+    policy = POLICY[env_id](env)
+    env.action_space.seed(5)
+    for mode in ("scripted", "random"):
+        obs, _ = env.reset(seed=5)
+        policy.reset()
+        steps = 0
+        while True:
+            assert box.contains(obs), f"{mode} step {steps}: outside at {np.nonzero((obs < box.low) | (obs > box.high))[0]}"
+            obs, _, terminated, truncated, _ = env.step(policy(obs) if mode == "scripted" else env.action_space.sample())
+            steps += 1
+            if terminated or truncated:
+                assert box.contains(obs)
+                break
+    # the bounds are the robot's own: the joints' ranges and top speeds, not just "large"
+    if env_id == "ballthrow/Catch-v0":
+        vmax = env.robot_info["vmax"]
+        assert np.allclose(box.high[4:7], 3.0 * vmax) and np.all(box.high[1:4] - box.low[1:4] < 3.0)
     env.close()
 
 
