@@ -12,7 +12,9 @@ its motor's limit (the scripted swing's tracking law, position and feed-forward 
 velocity it asks for), all by computed torque into the motors' force-speed limits.
 
 Observation (float64, 522): t since release; the four joints and their velocities; how many
-tracker samples have been delivered; the last 128, newest first, each (age, x, y, z).
+tracker samples have been delivered; the last 128, newest first, each (age, x, y, z). Bounds as in
+``Catch-v0`` (the joints' ranges + 0.1 m or rad, 3x the top speeds); the swing, an unlimited
+hinge, within what 3x its top speed takes it from the stance in the episode's 12 s.
 
 Reward, at the end, from the batting judge (the bat's impulse and the batted ball's flight with
 the baseball model to its first landing): 0 without contact, 0.1 for a foul ball; a fair ball

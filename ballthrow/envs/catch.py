@@ -17,7 +17,9 @@ target (its braking curve) through this loop, so the scripted catcher is a polic
 Observation (float64, 523): t since release; the joints x, z, y and their velocities; the
 pocket's centre (x, y, z, from the robot's own kinematics); how many tracker samples have been
 delivered (at most 128); then the last 128 samples, newest first, each (age, x, y, z). Never the
-true ball.
+true ball. Bounds (finite; bounds the physics cannot pass, nothing is clipped): t and the ages 0 ..
+``sim.duration`` + one step; the joints their range + 0.1 m; their speeds 3x the motor's top speed;
+the pocket where those joint bounds take it; the samples' positions within 1 km of the origin.
 
 Reward: 1 when the catch judge rules the ball caught, else 0, at the end; ``info`` holds the
 judge's reason (caught, in_the_dirt, dropped, out_of_reach, late, short), its miss distance at

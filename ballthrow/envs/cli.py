@@ -110,6 +110,9 @@ def _setup_evaluate(p: argparse.ArgumentParser) -> None:
     _env_args(p)
     p.add_argument("policy", nargs="?", default=None, help="a policy file from `ballthrow train` (default: the scripted policy)")
     p.add_argument("-n", type=int, default=1000, help="episodes (default 1000)")
+    p.add_argument("--first", type=int, default=0,
+                   help="index of the first episode (default 0): -n 250 --first 250 plays episodes 250..499 of the seed, "
+                        "so a long evaluation can run in pieces")  # fmt: skip
     p.add_argument("--engine-baseline", action="store_true",
                    help="keeper: also play each kick against the engine's own reading keeper (true state)")  # fmt: skip
     p.add_argument("--rows", default=None,
@@ -127,6 +130,8 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
 
     _check(args)
     check_count("-n", args.n, MAX_EPISODES)
+    if not 0 <= args.first <= MAX_EPISODES:
+        raise InputError(f"--first: {args.first} is outside 0 .. {MAX_EPISODES}")
     if args.engine_baseline and args.env != "keeper":
         raise InputError("--engine-baseline: only the keeper env has an engine baseline")
     params, kw, source = None, env_kwargs(args), "scripted"
@@ -138,8 +143,10 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
         check_writable(args.rows)
     t0 = time.perf_counter()
     with tqdm(total=args.n, unit="episode", disable=not sys.stderr.isatty(), file=sys.stderr) as bar:
-        rows = episodes(args.env, params, args.n, args.seed, kw, args.workers, args.engine_baseline, progress=bar.update)
-    s = summary(args.env, rows) | {"policy": source, "env_kwargs": kw, "seed": args.seed, "seconds": time.perf_counter() - t0}
+        rows = episodes(args.env, params, args.n, args.seed, kw, args.workers, args.engine_baseline, progress=bar.update,
+                        start=args.first)
+    s = summary(args.env, rows) | {"policy": source, "env_kwargs": kw, "seed": args.seed, "first": args.first,
+                                   "seconds": time.perf_counter() - t0}
     if args.rows is not None:
         with atomic_path(args.rows) as tmp:
             Path(tmp).write_text(json.dumps({"summary": s, "rows": rows}, indent=1))

@@ -176,3 +176,43 @@ def check_count(flag: str, n: int, hi: int) -> int:
     if not 1 <= n <= hi:
         raise InputError(f"{flag}: {n} is outside 1 .. {hi}")
     return n
+
+
+def _binomial_two_sided(k: int, n: int) -> float:
+    """The exact two-sided p-value of k or fewer (or as many the other way) of n fair coin flips:
+    min(1, 2 P(X <= min(k, n - k))), X ~ Binomial(n, 1/2)."""
+    if n == 0:
+        return 1.0
+    m = min(k, n - k)
+    tail = sum(math.comb(n, i) for i in range(m + 1)) / 2**n
+    return min(1.0, 2.0 * tail)
+
+
+def mcnemar(a: Sequence[bool], b: Sequence[bool]) -> dict[str, Any]:
+    """McNemar's exact test on paired successes (the same episodes for two policies): only the
+    discordant episodes count; under "no difference" each is a fair coin. ``a_only``: episodes A
+    won and B lost; ``b_only``: the other way; ``p``: the two-sided exact p-value."""
+    if len(a) != len(b):
+        raise ValueError(f"mcnemar: {len(a)} and {len(b)} outcomes; paired episodes must match")
+    a_only = sum(bool(x) and not bool(y) for x, y in zip(a, b, strict=True))
+    b_only = sum(bool(y) and not bool(x) for x, y in zip(a, b, strict=True))
+    return {"a_only": a_only, "b_only": b_only, "p": _binomial_two_sided(a_only, a_only + b_only)}
+
+
+def sign_test(a: Sequence[float], b: Sequence[float]) -> dict[str, Any]:
+    """The exact sign test on paired values (B against A, episode by episode): how many episodes
+    B did better, worse, the same, and the two-sided p-value over those that differ."""
+    if len(a) != len(b):
+        raise ValueError(f"sign_test: {len(a)} and {len(b)} values; paired episodes must match")
+    better = sum(y > x for x, y in zip(a, b, strict=True))
+    worse = sum(y < x for x, y in zip(a, b, strict=True))
+    return {"better": better, "worse": worse, "ties": len(a) - better - worse, "p": _binomial_two_sided(better, better + worse)}
+
+
+def paired(rows_a: list[dict[str, Any]], rows_b: list[dict[str, Any]], success: Callable[[dict[str, Any]], bool]) -> dict[str, Any]:
+    """Two policies' rows of the same episodes (checked by their indices): each one's successes
+    with its Wilson interval, and McNemar's exact test between them."""
+    if [r["episode"] for r in rows_a] != [r["episode"] for r in rows_b]:
+        raise ValueError("paired: the two runs did not play the same episodes")
+    sa, sb = [success(r) for r in rows_a], [success(r) for r in rows_b]
+    return {"a": _rate(sum(sa), len(sa)), "b": _rate(sum(sb), len(sb)), "mcnemar": mcnemar(sa, sb)}

@@ -16,7 +16,9 @@ is committed: later actions are checked and ignored.
 Observation (float64, 522): t since the kick; whether the keeper has dived, toward which panel
 (-1: not yet) and how long ago; the keeper's five joints; the number of tracker samples delivered;
 the last 128, newest first, each (age, x, y, z). The keeper sees the ball through a tracker too:
-240 Hz, 1 cm noise, no latency by default (his reaction is in when he chooses to go).
+240 Hz, 1 cm noise, no latency by default (his reaction is in when he chooses to go). Bounds:
+the times 0 .. ``sim.duration`` + one step, the panel -1 .. 8, the joints between the ready stance
+and the farthest stretch (a dive's smoothstep never overshoots), positions within 1 km.
 
 Reward: 1 when the kick does not score (saved, or off target), 0 for a goal, at the end, from the
 goal judge; ``info`` has its outcome (goal, saved, post, crossbar, wide, over, short)."""

@@ -100,3 +100,36 @@ def test_a_policy_file_from_before_a_parameter_was_added_reads_as_zeros_there():
     assert old.give == 0.0  # the missing trailing parameter: the scripted behaviour
     with pytest.raises(ValueError, match=f"expected {CatcherPolicy.n_params} parameters"):
         CatcherPolicy(env, np.ones(CatcherPolicy.n_params + 1))
+
+
+def test_mcnemars_exact_test_and_the_sign_test_count_the_discordant_episodes():
+    from ballthrow.envs.evaluate import mcnemar, paired, sign_test
+
+    # 1 episode only A caught, 9 only B, 5 both, 5 neither: p = 2 (C(10,0) + C(10,1)) / 2^10
+    a = [True] * 1 + [False] * 9 + [True] * 5 + [False] * 5
+    b = [False] * 1 + [True] * 9 + [True] * 5 + [False] * 5
+    m = mcnemar(a, b)
+    assert (m["a_only"], m["b_only"]) == (1, 9) and m["p"] == 22 / 1024
+    assert mcnemar(b, a)["p"] == m["p"]
+    assert mcnemar([True, False], [False, True])["p"] == 1.0 and mcnemar([True], [True])["p"] == 1.0
+    assert mcnemar([False] * 5, [True] * 5)["p"] == 2 / 32  # five of five the same way
+    s = sign_test([1.0, 2.0, 3.0, 0.5, 0.5], [2.0, 2.5, 3.0, 0.4, 0.9])
+    assert (s["better"], s["worse"], s["ties"]) == (3, 1, 1) and s["p"] == 2 * 5 / 16
+    rows = lambda xs: [{"episode": i, "caught": x} for i, x in enumerate(xs)]  # noqa: E731
+    pr = paired(rows(a), rows(b), lambda r: r["caught"])
+    assert pr["a"]["k"] == 6 and pr["b"]["k"] == 14 and pr["mcnemar"] == m
+    with pytest.raises(ValueError, match="same episodes"):
+        paired(rows(a), rows(b)[1:], lambda r: r["caught"])
+
+
+def test_evaluate_writes_each_episodes_row_and_plays_a_later_piece_of_the_same_seed(tmp_path, capsys):
+    whole, piece = tmp_path / "whole.json", tmp_path / "piece.json"
+    assert run("evaluate", ["keeper", "-n", "3", "--seed", "4", "--workers", "1", "--rows", str(whole), "--json"]) == 0
+    assert run("evaluate", ["keeper", "-n", "2", "--first", "1", "--seed", "4", "--workers", "1", "--rows", str(piece)]) == 0
+    capsys.readouterr()
+    a, b = json.loads(whole.read_text()), json.loads(piece.read_text())
+    assert [r["episode"] for r in a["rows"]] == [0, 1, 2] and [r["episode"] for r in b["rows"]] == [1, 2]
+    assert b["rows"] == a["rows"][1:]  # the same kicks, the same outcomes
+    assert a["summary"]["not_scored"]["k"] == sum(not r["scored"] for r in a["rows"])
+    with pytest.raises(InputError, match="--first: -1 is outside"):
+        run("evaluate", ["keeper", "-n", "1", "--first", "-1"])
