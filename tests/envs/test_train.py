@@ -133,3 +133,31 @@ def test_evaluate_writes_each_episodes_row_and_plays_a_later_piece_of_the_same_s
     assert a["summary"]["not_scored"]["k"] == sum(not r["scored"] for r in a["rows"])
     with pytest.raises(InputError, match="--first: -1 is outside"):
         run("evaluate", ["keeper", "-n", "1", "--first", "-1"])
+
+
+def test_the_catchers_grid_tries_settle_and_give_with_the_scripted_point_first():
+    from ballthrow.envs.policies import CatcherPolicy
+    from ballthrow.envs.train import grid_points
+
+    points = grid_points(CatcherPolicy)
+    assert len(points) == 12 and np.all(points[0] == 0.0)  # 4 settle times x 3 gives; the first is the scripted policy
+    s, g = CatcherPolicy.NAMES.index("settle"), CatcherPolicy.NAMES.index("give")
+    others = np.delete(np.array(points), [s, g], axis=1)
+    assert np.all(others == 0.0)
+    ms = sorted({round(p[s] * CatcherPolicy.SCALE[s] * 1000, 6) for p in points})
+    assert ms == [0.0, 20.0, 40.0, 60.0]  # ms
+    assert sorted({p[g] * CatcherPolicy.SCALE[g] for p in points}) == [0.0, 0.5, 1.0]
+
+
+def test_training_with_a_grid_starts_cma_es_at_the_grids_best_point(monkeypatch):
+    from ballthrow.envs.train import train
+
+    # the keeper's episodes are cheap: give it a two-point grid over its read time for this test
+    monkeypatch.setattr(KeeperPolicy, "GRID", {"read_time": (0.0, -1.0)})
+    r = train("keeper", 2 * 2 + 2 * 1, seed=5, popsize=2, batch=1, workers=1, grid_batch=2)
+    assert r["grid_episodes"] == 4 and r["episodes"] == 6 and len(r["grid"]) == 2
+    best = max(range(2), key=lambda i: (r["grid"][i]["fitness"], -i))
+    assert r["start"][0] == r["grid"][best]["read_time"] and r["start"][1:] == [0.0] * 4
+    assert r["sigma0"] == 0.25 and r["method"].startswith("grid over read_time (2 points x the same 2 episodes)")
+    assert list(r["curve"]["episodes"]) == [4, 6]
+    assert r["curve"]["scripted_reward"][0] == r["grid"][0]["reward"]  # the grid's first point is the scripted policy
