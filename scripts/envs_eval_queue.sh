@@ -17,7 +17,7 @@ run() {
   echo "== $name: ballthrow evaluate $* -n $n --first $first --seed $SEED --workers $W --rows $out ($(date -u +%H:%M:%S))"
   nice -n 15 $PY -m ballthrow evaluate "$@" -n "$n" --first "$first" --seed "$SEED" --workers "$W" --rows "$out"
 }
-for spec in ${*:-keeper-scripted keeper-trained catch-150ms-scripted catch-150ms-trained catch-scripted catch-trained bat-scripted bat-trained}; do
+for spec in ${*:-keeper-scripted keeper-trained catch-150ms-scripted catch-150ms-trained catch-scripted catch-trained catch-150ms-policy-at-20ms bat-scripted bat-trained}; do
   job=${spec%%:*}
   case $spec in *:*:*) range=${spec#*:}; first=${range%%:*}; n=${range#*:} ;; *) first=0; n=1000 ;; esac
   case $job in
@@ -25,7 +25,8 @@ for spec in ${*:-keeper-scripted keeper-trained catch-150ms-scripted catch-150ms
     keeper-trained) run "$job" "$first" "$n" keeper data/policies/keeper.npz --engine-baseline ;;
     catch-scripted) run "$job" "$first" "$n" catch ;;
     catch-150ms-scripted) run "$job" "$first" "$n" catch --latency "150 ms" ;;
-    catch-trained) run "$job" "$first" "$n" catch data/policies/catch-150ms.npz --latency "20 ms" ;;
+    catch-trained) run "$job" "$first" "$n" catch data/policies/catch.npz ;;
+    catch-150ms-policy-at-20ms) run "$job" "$first" "$n" catch data/policies/catch-150ms.npz --latency "20 ms" ;;
     catch-150ms-trained) run "$job" "$first" "$n" catch data/policies/catch-150ms.npz --latency "150 ms" ;;
     bat-scripted) run "$job" "$first" "$n" bat ;;
     bat-trained) run "$job" "$first" "$n" bat data/policies/bat.npz ;;

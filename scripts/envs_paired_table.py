@@ -19,6 +19,7 @@ from ballthrow.envs.evaluate import paired, sign_test
 ROWS = [  # label, metric, scripted run, trained run, success of a row (scripted's, trained's)
     ("Catch, normal, 150 ms latency", "caught", "catch-150ms-scripted", "catch-150ms-trained", "caught", "caught"),
     ("Catch, normal, 20 ms (default)", "caught", "catch-scripted", "catch-trained", "caught", "caught"),
+    ("Catch, normal, 20 ms: the 150 ms policy", "caught", "catch-scripted", "catch-150ms-policy-at-20ms", "caught", "caught"),
     ("Keeper (obs-only reading keeper)", "saves", "keeper-scripted", "keeper-trained", "saved", "saved"),
     ("Keeper (obs-only reading keeper)", "kept out", "keeper-scripted", "keeper-trained", "kept", "kept"),
     ("Keeper (engine's reading keeper, true state)", "saves", "keeper-trained", "keeper-trained", "engine_saved", "saved"),
