@@ -94,8 +94,8 @@ GALLERY: tuple[Entry, ...] = (
     Entry("learn-bat.png", "The batter's learning curve (CMA-ES, 288 pitches)",
           ("ballthrow train bat --seed 1 --episodes 288 --popsize 6 --batch 8 --out renders/policies/bat.npz",),
           copy="renders/policies/bat.png"),
-    Entry("learn-catch-150ms.png", "The catcher's learning curve at 150 ms tracker latency",
-          ('ballthrow train catch --latency "150 ms" --seed 1 --episodes 640 --batch 16 '
+    Entry("learn-catch-150ms.png", "The catcher's learning curve at 150 ms tracker latency (a grid, then CMA-ES)",
+          ('ballthrow train catch --latency "150 ms" --episodes 960 --popsize 8 --batch 16 --seed 1 --workers 2 '
            "--out renders/policies/catch-150ms.npz",),
           copy="renders/policies/catch-150ms.png"),
     Entry("workbench-fig14.png", "The workbench (the paper's BallThrow program) on fig. 14",

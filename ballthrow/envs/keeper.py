@@ -16,7 +16,9 @@ is committed: later actions are checked and ignored.
 Observation (float64, 522): t since the kick; whether the keeper has dived, toward which panel
 (-1: not yet) and how long ago; the keeper's five joints; the number of tracker samples delivered;
 the last 128, newest first, each (age, x, y, z). The keeper sees the ball through a tracker too:
-240 Hz, 1 cm noise, no latency by default (his reaction is in when he chooses to go).
+240 Hz, 1 cm noise, no latency by default (his reaction is in when he chooses to go). Bounds:
+the times 0 .. ``sim.duration`` + one step, the panel -1 .. 8, the joints between the ready stance
+and the farthest stretch (a dive's smoothstep never overshoots), positions within 1 km.
 
 Reward: 1 when the kick does not score (saved, or off target), 0 for a goal, at the end, from the
 goal judge; ``info`` has its outcome (goal, saved, post, crossbar, wide, over, short)."""
@@ -44,7 +46,7 @@ from ..soccer import geometry as geo
 from ..soccer.keeper import JOINTS, KEEPER, READY, STRETCH
 from ..soccer.kick import kick_spin
 from ..units import MPS_TO_KMH
-from .base import TRACK, ActionController, BallEnv, TrackView, finite_box
+from .base import TRACK, ActionController, BallEnv, TrackView, observation_box
 
 AIM_X, AIM_Z = (-3.2, 3.2), (0.3, 2.1)  # m
 SPEED = (70.0 / MPS_TO_KMH, 110.0 / MPS_TO_KMH)
@@ -121,7 +123,12 @@ class KeeperEnv(BallEnv):
         super().__init__(p, render_mode, camera, size)
         self.tracker_spec = (TRACKER[0], float(tracker_noise), float(tracker_latency))
         self.action_space = gym.spaces.Discrete(1 + len(geo.PANELS))
-        self.observation_space = finite_box(OBS_SIZE)
+        # bounds: a dive moves each joint on a smoothstep from READY to its stretch, never beyond
+        ends = np.vstack([READY, STRETCH])
+        T, slack = p.sim.duration, 1e-9
+        self.observation_space = observation_box([0.0, 0.0, -1.0, 0.0, *(ends.min(axis=0) - slack)],
+                                                 [T + self.h, 1.0, len(geo.PANELS) - 1.0, T + self.h, *(ends.max(axis=0) + slack)],
+                                                 T, self.h)  # fmt: skip
         self.robot_info = {
             "panels": geo.PANELS, "dive_time": p.keeper.dive_time, "reaction_time": p.keeper.reaction_time,
             "tracker_rate": TRACKER[0], "tracker_noise": float(tracker_noise), "tracker_latency": float(tracker_latency),

@@ -15,8 +15,9 @@ Sizes are shrunk, nothing else changes: ``-n N`` to at most :data:`SMALL_N`, gri
 to small numbers, ``render`` / ``demo`` / ``paper`` draw small draft videos in real time (``paper``
 with 4 runs per spread); a server command
 (``play``, ``workbench``) gets ``--no-browser``, a free port and its own score file, and passes
-once its page answers. Everything runs from a scratch folder that links the repository's data/,
-tests/ and examples/ (so ``renders/`` there is fresh and nothing in renders/showcase is touched).
+once its page answers. Everything runs from a scratch folder that links the repository's tests/,
+examples/ and models/ and has a copy of data/ (so ``renders/`` there is fresh, and nothing in
+renders/showcase or data/ is touched).
 
 Run as a script (``python docblocks.py PAGE.json``) it executes one page's blocks in order in one
 namespace, the way a reader follows the page."""
@@ -27,6 +28,7 @@ import json
 import os
 import re
 import shlex
+import shutil
 import socket
 import subprocess
 import sys
@@ -44,7 +46,8 @@ SMALL_FLAGS = {"-n": SMALL_N, "--episodes": 16, "--popsize": 4, "--batch": 2, "-
 SMALL_VIDEO = ["--size", "160x90", "--quality", "draft", "--fps", "10", "--slowmo", "1"]
 # flags added to a command (after its own, so they win): small draft videos, few realisations
 ADDED = {"render": SMALL_VIDEO, "demo": SMALL_VIDEO, "paper": [*SMALL_VIDEO, "--runs", "4", "--overlay", "2"]}
-LINKED = ("data", "tests", "examples", "models")
+LINKED = ("tests", "examples", "models")
+COPIED = ("data",)  # copied, not linked: a page's command may write there (a policy, an evaluation's rows)
 MARK = re.compile(r"^\s*<!--\s*docs-test:\s*(not run|needs-module|parse-only)\s*(.*?)\s*-->")
 FENCE = re.compile(r"^(\s*)(```+|~~~+)\s*([\w+-]*)(.*)$")
 
@@ -203,6 +206,9 @@ def scratch(path: Path) -> Path:
     for name in LINKED:
         if (ROOT / name).exists() and not (path / name).exists():
             (path / name).symlink_to(ROOT / name)
+    for name in COPIED:
+        if (ROOT / name).exists() and not (path / name).exists():
+            shutil.copytree(ROOT / name, path / name)
     (path / "renders").mkdir(exist_ok=True)
     return path
 
