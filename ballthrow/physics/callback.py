@@ -210,7 +210,7 @@ class PassiveForces:
         where = f"at velocity {_rounded(state[:3])} m/s, spin {_rounded(state[3:6])} rad/s"
         if kind == n.ERROR_NON_FINITE:
             out = _rounded(b[n.OUTPUTS : n.OUTPUTS + 3])
-            return FloatingPointError(f"a non-finite force {out} N {where}")
+            return FloatingPointError(f"the force is not finite: {out} N {where}")
         return RuntimeError(f"the compiled law raised {where}, where its Python source gives {_rounded(force)} N")
 
     def __enter__(self) -> PassiveForces:

@@ -13,7 +13,7 @@ The conventions (a page says them in HTML comments, which neither GitHub nor the
 Sizes are shrunk, nothing else changes: ``-n N`` to at most :data:`SMALL_N`, grid counts
 (``KEY=START:STOP:COUNT``) to at most 2, ``--episodes`` / ``--popsize`` / ``--batch`` / ``--render``
 to small numbers, ``render`` / ``demo`` / ``paper`` draw small draft videos in real time (``paper``
-with 4 runs per spread); a server command
+with 4 runs per spread), ``train`` runs the catcher's grid on one episode a point; a server command
 (``play``, ``workbench``) gets ``--no-browser``, a free port and its own score file, and passes
 once its page answers. Everything runs from a scratch folder that links the repository's tests/,
 examples/ and models/ and has a copy of data/ (so ``renders/`` there is fresh, and nothing in
@@ -41,11 +41,13 @@ ROOT = Path(__file__).resolve().parents[2]
 SMALL_N = 16
 SHELL_LANGS = {"sh", "bash", "shell", "console", ""}
 SERVERS = {"play": "/", "workbench": "/workbench"}
-SMALL_FLAGS = {"-n": SMALL_N, "--episodes": 16, "--popsize": 4, "--batch": 2, "--render": 1, "--runs": 4,
+SMALL_FLAGS = {"-n": SMALL_N, "--episodes": 20, "--popsize": 4, "--batch": 2, "--render": 1, "--runs": 4,
                "--overlay": 2}  # fmt: skip
 SMALL_VIDEO = ["--size", "160x90", "--quality", "draft", "--fps", "10", "--slowmo", "1"]
 # flags added to a command (after its own, so they win): small draft videos, few realisations
-ADDED = {"render": SMALL_VIDEO, "demo": SMALL_VIDEO, "paper": [*SMALL_VIDEO, "--runs", "4", "--overlay", "2"]}
+# train: the catcher's grid stage on 1 episode a point (12), leaving one CMA-ES generation of the 20
+ADDED = {"render": SMALL_VIDEO, "demo": SMALL_VIDEO, "paper": [*SMALL_VIDEO, "--runs", "4", "--overlay", "2"],
+         "train": ["--grid-batch", "1"]}
 LINKED = ("tests", "examples", "models")
 COPIED = ("data",)  # copied, not linked: a page's command may write there (a policy, an evaluation's rows)
 MARK = re.compile(r"^\s*<!--\s*docs-test:\s*(not run|needs-module|parse-only)\s*(.*?)\s*-->")

@@ -228,7 +228,7 @@ def test_a_failing_law_fails_with_the_python_paths_error(extra_laws, monkeypatch
 def test_a_non_finite_force_stops_the_run_with_one_line(extra_laws, monkeypatch):
     monkeypatch.setenv(native.ENV, "1")
     with pytest.raises(PhysicsError, match=r"^pitch 'my-pitch': the 'native-infinite-test-law' force law failed at "
-                                           r"t = \d\.\d{4} s \(FloatingPointError: a non-finite force \[0\.0, 0\.0, inf\] N "
+                                           r"t = \d\.\d{4} s \(FloatingPointError: the force is not finite: \[0\.0, 0\.0, inf\] N "
                                            r"at velocity \[.*\] m/s, spin \[.*\] rad/s\)$"):  # fmt: skip
         simulate(_pitch(_Infinite.name))
 
