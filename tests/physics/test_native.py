@@ -310,7 +310,7 @@ def test_the_compiled_law_is_cached_for_the_next_process_with_no_address_in_it(t
     assert list((tmp_path / "kernels").glob("passive_soccer_*.py"))
 
 
-def _progress_while_the_gil_is_held(native_on: bool, cap_ms: int) -> float:
+def _progress_while_the_gil_is_held(native_on: bool, cap_ms: int, target: float = 0.02) -> float:
     """Seconds of simulated time another thread steps (one ``mj_step`` call of many steps, which
     releases the GIL) while this thread holds the GIL in C calls that keep it (ctypes.PyDLL)."""
     model = mujoco.MjModel.from_xml_string(FREE_BALL)
@@ -327,7 +327,7 @@ def _progress_while_the_gil_is_held(native_on: bool, cap_ms: int) -> float:
         sys.setswitchinterval(100.0)  # this thread keeps the GIL between the calls below
         try:
             t0, waited = data.time, 0
-            while data.time < t0 + 0.02 and waited < cap_ms:  # 10 steps, or the cap
+            while data.time < t0 + target and waited < cap_ms:  # the target's steps, or the cap
                 hold(1000)  # 1 ms with the GIL held
                 waited += 1
             progress = data.time - t0
@@ -342,4 +342,8 @@ def test_a_native_law_steps_on_while_another_thread_holds_the_gil():
     MuJoCo runs the native law with no GIL, so a step never waits for Python; the Python law
     waits for the GIL at every call, four times a step."""
     assert _progress_while_the_gil_is_held(True, cap_ms=5000) >= 0.02
-    assert _progress_while_the_gil_is_held(False, cap_ms=300) < 0.005  # the Python law is stuck meanwhile
+    # the same 300 ms of held GIL: the Python law is (nearly) stuck meanwhile, the native one steps
+    # on; compared in one run, as the machine's load slows both alike
+    native_on = _progress_while_the_gil_is_held(True, cap_ms=300, target=1e9)
+    python = _progress_while_the_gil_is_held(False, cap_ms=300, target=1e9)
+    assert native_on > 3 * python, (native_on, python)
